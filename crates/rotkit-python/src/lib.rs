@@ -1,0 +1,40 @@
+//! `rotkit._rotkit`: the compiled half of the Python package.
+//!
+//! Marshalling only: every function checks the arrays it is handed, borrows their
+//! buffers, calls one batch kernel of the core with the GIL released for large
+//! inputs, and maps the core's errors to Python exceptions in [`errors`]. No
+//! formula lives here.
+//!
+//! Arrays arrive from `python/rotkit` already C-contiguous, of dtype float32 or
+//! float64, and flattened to two dimensions `(n, k)`; the façade restores shapes.
+
+mod errors;
+mod marshal;
+mod quat;
+mod so2;
+mod so3;
+
+use pyo3::prelude::*;
+
+/// Sets the number of threads the batch kernels use (`n ≥ 1`).
+#[pyfunction]
+fn set_num_threads(n: usize) -> PyResult<()> {
+    rotkit::batch::set_num_threads(n).map_err(|e| errors::value_error("n", None, e))
+}
+
+/// The number of threads the batch kernels use.
+#[pyfunction]
+fn get_num_threads() -> usize {
+    rotkit::batch::num_threads()
+}
+
+#[pymodule]
+fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
+    m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
+    quat::register(m)?;
+    so2::register(m)?;
+    so3::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,53 @@
+//! Bindings of `rotkit::batch::so2`: 2D rotations as `[cos θ, sin θ]` rows.
+
+use crate::marshal::{binary, is_f32, try_unary, unary, Float};
+use crate::quat::float_fn;
+use numpy::PyArray2;
+use pyo3::prelude::*;
+use rotkit::batch::so2 as k;
+
+fn from_angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 1, 2>(py, "angle", a, |i, o| k::from_angle(i.as_flattened(), o))
+}
+fn from_complex<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    try_unary::<T, 2, 2>(py, "z", a, k::from_complex)
+}
+fn angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 2, 1>(py, "r", a, |i, o| k::angle(i, o.as_flattened_mut()))
+}
+fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 2, 2, 2>(py, ("self", a), ("other", b), k::compose)
+}
+fn apply<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 2, 2, 2>(py, ("rotations", a), ("points", b), k::apply)
+}
+fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 2, 1, 2>(py, ("rotations", a), ("t", t), |r, t, o| k::powf(r, t.as_flattened(), o))
+}
+
+float_fn!(so2_from_angle, from_angle, (angle));
+float_fn!(so2_from_complex, from_complex, (z));
+float_fn!(so2_angle, angle, (r));
+float_fn!(so2_compose, compose, (a, b));
+float_fn!(so2_apply, apply, (r, p));
+float_fn!(so2_powf, powf, (r, t));
+
+/// From `(n, 4)` row-major 2×2 matrices; those within `tol` of orthogonal are projected.
+#[pyfunction]
+fn so2_from_matrix<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyResult<Bound<'py, PyArray2<T>>> {
+        try_unary::<T, 4, 2>(py, "matrix", m, |i, o| k::from_matrix(i, T::c(tol), o))
+    }
+    Ok(if is_f32(m) { imp::<f32>(py, m, tol)?.into_any() } else { imp::<f64>(py, m, tol)?.into_any() })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(so2_from_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_from_complex, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_compose, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_powf, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,275 @@
+//! Bindings of `rotkit::batch::so3`: 3D rotations as `[x, y, z, w]` rows.
+
+use crate::errors::value_error;
+use crate::marshal::{
+    binary, broadcast_len, input, is_f32, output, output_given, rows, rows_mut, run, try_unary, unary, Float,
+};
+use crate::quat::float_fn;
+use numpy::{PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use rotkit::batch::so3 as k;
+use rotkit::EulerSeq;
+
+fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 4, 4, 4>(py, ("self", a), ("other", b), k::compose)
+}
+fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 4, 4>(py, "quat", a, k::inverse)
+}
+fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    try_unary::<T, 9, 4>(py, "matrix", a, k::from_matrix)
+}
+fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
+}
+fn to_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 4, 3>(py, "quat", a, k::to_rotvec)
+}
+fn from_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 3, 4>(py, "mrp", a, k::from_mrp)
+}
+fn to_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 4, 3>(py, "quat", a, k::to_mrp)
+}
+fn magnitude<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 4, 1>(py, "quat", a, |i, o| k::magnitude(i, o.as_flattened_mut()))
+}
+fn angle_to<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 4, 4, 1>(py, ("self", a), ("other", b), |a, b, o| k::angle_to(a, b, o.as_flattened_mut()))
+}
+fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    binary::<T, 4, 1, 4>(py, ("self", a), ("t", t), |q, t, o| k::powf(q, t.as_flattened(), o))
+}
+
+float_fn!(so3_compose, compose, (a, b));
+float_fn!(so3_inverse, inverse, (q));
+float_fn!(so3_from_matrix, from_matrix, (m));
+float_fn!(so3_from_rotvec, from_rotvec, (v));
+float_fn!(so3_to_rotvec, to_rotvec, (q));
+float_fn!(so3_from_mrp, from_mrp, (p));
+float_fn!(so3_to_mrp, to_mrp, (q));
+float_fn!(so3_magnitude, magnitude, (q));
+float_fn!(so3_angle_to, angle_to, (a, b));
+float_fn!(so3_powf, powf, (q, t));
+
+macro_rules! dispatch {
+    ($probe:expr, $imp:ident($($a:expr),*)) => {
+        Ok(if is_f32($probe) { $imp::<f32>($($a),*)?.into_any() } else { $imp::<f64>($($a),*)?.into_any() })
+    };
+}
+
+/// Normalizes `(n, 4)` quaternions into rotations stored `[x, y, z, w]`.
+#[pyfunction]
+fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+        try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
+    }
+    dispatch!(q, imp(py, q, scalar_first))
+}
+
+/// The stored quaternions, optionally canonical and/or scalar first.
+#[pyfunction]
+fn so3_to_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, canonical: bool, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, c: bool, sf: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+        unary::<T, 4, 4>(py, "quat", q, |i, o| k::to_quat(i, c, sf, o))
+    }
+    dispatch!(q, imp(py, q, canonical, scalar_first))
+}
+
+/// Rotates `(m, 3)` vectors by `(n, 4)` rotations (n, m equal or 1), into `out` if given.
+#[pyfunction]
+#[pyo3(signature = (q, v, inverse, out=None))]
+fn so3_apply<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    inverse: bool,
+    out: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        inv: bool,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let Some(out) = out else {
+            return Ok(binary::<T, 4, 3, 3>(py, ("rotations", q), ("vectors", v), |q, v, o| k::apply(q, v, inv, o))?
+                .into_any());
+        };
+        let qa = input::<T>("rotations", q, 4)?;
+        let va = input::<T>("vectors", v, 3)?;
+        let (x, y) = (rows::<T, 4>(&qa), rows::<T, 3>(&va));
+        let n = broadcast_len(("rotations", "vectors"), x.len(), y.len())?;
+        let mut w = output_given::<T>("out", out, n, 3)?;
+        let o = rows_mut::<T, 3>(&mut w);
+        run(py, n, || k::apply(x, y, inv, o));
+        Ok(out.clone())
+    }
+    if is_f32(q) {
+        imp::<f32>(py, q, v, inverse, out)
+    } else {
+        imp::<f64>(py, q, v, inverse, out)
+    }
+}
+
+/// `(n, 9)` row-major rotation matrices, into `out` if given.
+#[pyfunction]
+#[pyo3(signature = (q, out=None))]
+fn so3_to_matrix<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, out: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, out: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+        let Some(out) = out else {
+            return Ok(unary::<T, 4, 9>(py, "quat", q, k::to_matrix)?.into_any());
+        };
+        let qa = input::<T>("quat", q, 4)?;
+        let x = rows::<T, 4>(&qa);
+        let mut w = output_given::<T>("out", out, x.len(), 9)?;
+        let o = rows_mut::<T, 9>(&mut w);
+        run(py, x.len(), || k::to_matrix(x, o));
+        Ok(out.clone())
+    }
+    if is_f32(q) {
+        imp::<f32>(py, q, out)
+    } else {
+        imp::<f64>(py, q, out)
+    }
+}
+
+fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
+    EulerSeq::parse(seq).map_err(|e| value_error("seq", None, e))
+}
+
+/// Checks an Euler sequence; raises `ValueError` naming `seq` if it is not one.
+#[pyfunction]
+fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
+    let s = parse_seq(seq)?;
+    Ok((s.len(), s.is_intrinsic()))
+}
+
+/// From `(n, len(seq))` Euler angles in radians.
+#[pyfunction]
+fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+        let arr = input::<T>("angles", a, s.len())?;
+        let flat = arr.as_slice().expect("checked contiguous");
+        let n = flat.len() / s.len();
+        let out = output::<T>(py, n, 4);
+        {
+            let mut w = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut w);
+            run(py, n, || k::from_euler(&s, flat, o));
+        }
+        Ok(out)
+    }
+    let s = parse_seq(seq)?;
+    dispatch!(angles, imp(py, s, angles))
+}
+
+/// To `(n, 3)` Euler angles in radians, and whether any rotation was at gimbal lock.
+#[pyfunction]
+fn so3_to_euler<'py>(py: Python<'py>, seq: &str, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
+    fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
+        let qa = input::<T>("quat", q, 4)?;
+        let x = rows::<T, 4>(&qa);
+        let out = output::<T>(py, x.len(), 3);
+        let locked = {
+            let mut w = out.readwrite();
+            let o = rows_mut::<T, 3>(&mut w);
+            run(py, x.len(), || k::to_euler(&s, x, o)).map_err(|e| value_error("seq", None, e))?
+        };
+        Ok((out.into_any(), locked))
+    }
+    let s = parse_seq(seq)?;
+    if is_f32(q) {
+        imp::<f32>(py, s, q)
+    } else {
+        imp::<f64>(py, s, q)
+    }
+}
+
+/// From Davenport angles: `axes` `(m, 9)` (three unit axes per row, m = 1 or n), angles `(n, 3)`.
+#[pyfunction]
+fn so3_from_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: bool, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+        binary::<T, 9, 3, 4>(py, ("axes", axes), ("angles", a), |ax, an, o| {
+            let ax: &[[[T; 3]; 3]] = as_axes(ax);
+            k::from_davenport(ax, i, an, o)
+        })
+    }
+    dispatch!(angles, imp(py, axes, intrinsic, angles))
+}
+
+/// To Davenport angles, and whether any rotation was at gimbal lock.
+#[pyfunction]
+fn so3_to_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: bool, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
+    fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
+        let aa = input::<T>("axes", axes, 9)?;
+        let qa = input::<T>("quat", q, 4)?;
+        let (ax, x) = (rows::<T, 9>(&aa), rows::<T, 4>(&qa));
+        let n = broadcast_len(("axes", "rotations"), ax.len(), x.len())?;
+        let out = output::<T>(py, n, 3);
+        let locked = {
+            let mut w = out.readwrite();
+            let o = rows_mut::<T, 3>(&mut w);
+            run(py, n, || k::to_davenport(as_axes(ax), i, x, o))
+        };
+        Ok((out.into_any(), locked))
+    }
+    if is_f32(q) {
+        imp::<f32>(py, axes, intrinsic, q)
+    } else {
+        imp::<f64>(py, axes, intrinsic, q)
+    }
+}
+
+/// `[T; 9]` rows as three `[T; 3]` axes: the same bytes, reinterpreted by safe chunking.
+fn as_axes<T: Float>(ax: &[[T; 9]]) -> &[[[T; 3]; 3]] {
+    // [[T; 3]; 3] has the size and alignment of [T; 9]; as_chunks on the flattened
+    // slice twice gives the same view without unsafe code.
+    let flat = ax.as_flattened();
+    let (v, _) = flat.as_chunks::<3>();
+    v.as_chunks::<3>().0
+}
+
+/// Slerp from `a` to `b` at `t`; each of length 1 or n.
+#[pyfunction]
+fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, normalized_linear: bool) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, nl: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+        let (aa, ba, ta) = (input::<T>("self", a, 4)?, input::<T>("other", b, 4)?, input::<T>("t", t, 1)?);
+        let (x, y, tt) = (rows::<T, 4>(&aa), rows::<T, 4>(&ba), rows::<T, 1>(&ta).as_flattened());
+        let n = broadcast_len(("self", "other"), x.len(), y.len())?;
+        let n = broadcast_len(("rotations", "t"), n, tt.len())?;
+        let out = output::<T>(py, n, 4);
+        {
+            let mut w = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut w);
+            run(py, n, || if nl { k::nlerp(x, y, tt, o) } else { k::slerp(x, y, tt, o) });
+        }
+        Ok(out)
+    }
+    dispatch!(a, imp(py, a, b, t, normalized_linear))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(so3_compose, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_inverse, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_angle_to, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_powf, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(euler_check, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_from_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_to_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_slerp, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,165 @@
+//! Slice kernels: the per-element formulas of the core, looped over contiguous
+//! arrays, in parallel (rayon) above a size threshold.
+//!
+//! Every kernel takes the input as slices of fixed-size arrays and writes into a
+//! caller-provided output, so the Python bindings hand over NumPy buffers without
+//! copying. Each kernel names its component order: `_wxyz` for [`Quaternion`](crate::Quaternion)
+//! data, `_xyzw` for rotations (scipy's storage order).
+//!
+//! Broadcasting: binary kernels accept an operand of length 1 against one of length `n`.
+
+pub mod quat;
+pub mod so2;
+pub mod so3;
+
+use crate::{Error, Result};
+use rayon::prelude::*;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Below this many elements a kernel runs on the calling thread: splitting costs
+/// more than it saves (measured by `benchmarks/threads.py`).
+pub const PAR_MIN: usize = 1 << 15;
+const CHUNK: usize = 1 << 12;
+
+static POOL: OnceLock<Mutex<Option<(usize, Arc<rayon::ThreadPool>)>>> = OnceLock::new();
+static THREADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The number of threads kernels use: `set_num_threads`, else `ROTKIT_NUM_THREADS`,
+/// else the number of cores.
+pub fn num_threads() -> usize {
+    let n = THREADS.load(std::sync::atomic::Ordering::Relaxed);
+    if n > 0 {
+        return n;
+    }
+    let n = std::env::var("ROTKIT_NUM_THREADS")
+        .ok()
+        .and_then(|s| s.trim().parse::<usize>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    THREADS.store(n, std::sync::atomic::Ordering::Relaxed);
+    n
+}
+
+/// Sets the thread count for all later kernels. The only global state in rotkit.
+pub fn set_num_threads(n: usize) -> Result<()> {
+    if n == 0 {
+        return Err(Error::Invalid("n must be a positive number of threads; got 0".into()));
+    }
+    THREADS.store(n, std::sync::atomic::Ordering::Relaxed);
+    Ok(())
+}
+
+fn pool() -> Arc<rayon::ThreadPool> {
+    let n = num_threads();
+    let mut guard = POOL.get_or_init(|| Mutex::new(None)).lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((m, p)) = guard.as_ref() {
+        if *m == n {
+            return p.clone();
+        }
+    }
+    let p = Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .thread_name(|i| format!("rotkit-{i}"))
+            .build()
+            .expect("rayon thread pool"),
+    );
+    *guard = Some((n, p.clone()));
+    p
+}
+
+fn parallel(n: usize) -> bool {
+    n >= PAR_MIN && num_threads() > 1
+}
+
+/// `out[i] = f(inp[i])`.
+pub fn map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync) {
+    assert_eq!(inp.len(), out.len(), "map: input and output lengths differ");
+    if parallel(inp.len()) {
+        pool().install(|| {
+            out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| {
+                for (o, i) in o.iter_mut().zip(i) {
+                    *o = f(i);
+                }
+            })
+        });
+    } else {
+        for (o, i) in out.iter_mut().zip(inp) {
+            *o = f(i);
+        }
+    }
+}
+
+/// `out[i] = f(inp[i])?`. On failure returns the first failing index and its error;
+/// `out` is then partly written, and the caller must discard it.
+pub fn try_map<I: Sync, O: Send>(
+    inp: &[I],
+    out: &mut [O],
+    f: impl Fn(&I) -> Result<O> + Sync,
+) -> core::result::Result<(), (usize, Error)> {
+    assert_eq!(inp.len(), out.len(), "try_map: input and output lengths differ");
+    let run = |base: usize, o: &mut [O], i: &[I]| -> core::result::Result<(), (usize, Error)> {
+        for (n, (o, i)) in o.iter_mut().zip(i).enumerate() {
+            *o = f(i).map_err(|e| (base + n, e))?;
+        }
+        Ok(())
+    };
+    if parallel(inp.len()) {
+        let errs: Vec<(usize, Error)> = pool().install(|| {
+            out.par_chunks_mut(CHUNK)
+                .zip(inp.par_chunks(CHUNK))
+                .enumerate()
+                .filter_map(|(c, (o, i))| run(c * CHUNK, o, i).err())
+                .collect()
+        });
+        match errs.into_iter().min_by_key(|(i, _)| *i) {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    } else {
+        run(0, out, inp)
+    }
+}
+
+/// `out[i] = f(a[i], b[i])`, where `a` or `b` may have length 1 (broadcast).
+pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: impl Fn(&A, &B) -> O + Sync) {
+    let n = out.len();
+    assert!(
+        (a.len() == n || a.len() == 1) && (b.len() == n || b.len() == 1),
+        "zip_map: operand lengths {} and {} do not broadcast to {}",
+        a.len(),
+        b.len(),
+        n
+    );
+    match (a.len() == n, b.len() == n) {
+        (true, true) => {
+            if parallel(n) {
+                pool().install(|| {
+                    out.par_chunks_mut(CHUNK).zip(a.par_chunks(CHUNK)).zip(b.par_chunks(CHUNK)).for_each(
+                        |((o, a), b)| {
+                            for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
+                                *o = f(a, b);
+                            }
+                        },
+                    )
+                });
+            } else {
+                for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+                    *o = f(a, b);
+                }
+            }
+        }
+        (true, false) => map(a, out, |a| f(a, &b[0])),
+        (false, true) => map(b, out, |b| f(&a[0], b)),
+        (false, false) => {
+            for o in out.iter_mut() {
+                *o = f(&a[0], &b[0]);
+            }
+        }
+    }
+}
+
+/// Runs `f` on the kernel thread pool (for callers that parallelize by hand).
+pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    pool().install(f)
+}

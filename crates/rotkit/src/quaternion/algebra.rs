@@ -1,0 +1,107 @@
+//! Conjugate, norm, dot product, inverse and normalization (the notes §9).
+
+use super::Quaternion;
+use crate::scalar::norm4;
+use crate::{Error, Real, Result};
+
+/// # Algebra
+impl<T: Real> Quaternion<T> {
+    /// The conjugate `w − x i − y j − z k`; `q q*` is the real number `|q|²`.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(-3.14, 2.718, 1.618, -0.618);
+    /// assert!(((q * q.conj()).w - 20.246972).abs() < 1e-6);
+    /// ```
+    #[inline(always)]
+    pub fn conj(self) -> Self {
+        Self::new(self.w, -self.x, -self.y, -self.z)
+    }
+
+    /// `|q|² = w² + x² + y² + z²`. Overflows for components past ~1e154 in f64; use [`norm`](Self::norm) there.
+    #[inline(always)]
+    pub fn norm2(self) -> T {
+        self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
+    }
+
+    /// `|q|`, computed without overflow or underflow for any finite components.
+    #[inline(always)]
+    pub fn norm(self) -> T {
+        norm4(self.w, self.x, self.y, self.z)
+    }
+
+    /// The Euclidean dot product of the 4-vectors.
+    #[inline(always)]
+    pub fn dot(self, q: Self) -> T {
+        self.w * q.w + self.x * q.x + self.y * q.y + self.z * q.z
+    }
+
+    /// `q⁻¹ = q*/|q|²` (the notes print `q*/|q|`; see ERRATA.md §9).
+    ///
+    /// # Preconditions
+    /// `q` is finite and non-zero; otherwise the result is inf or NaN. Use
+    /// [`try_inverse`](Self::try_inverse) to get an error instead.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(-3.14, 2.718, 1.618, -0.618);
+    /// let one = q * q.inverse();
+    /// assert!((one.w - 1.0).abs() < 1e-15 && one.x.abs() < 1e-15);
+    /// ```
+    #[inline(always)]
+    pub fn inverse(self) -> Self {
+        // Divide by |q| twice instead of by |q|² so that norms near 1e±154 do not overflow.
+        let n = self.norm();
+        (self.conj() / n) / n
+    }
+
+    /// [`inverse`](Self::inverse), or an error for a zero or non-finite quaternion.
+    pub fn try_inverse(self) -> Result<Self> {
+        self.check("quaternion")?;
+        let inv = self.inverse();
+        if inv.is_finite() {
+            Ok(inv)
+        } else {
+            // |q| so small that 1/|q|² overflows.
+            Err(Error::Invalid(format!(
+                "quaternion norm {:e} is too small to invert in this precision",
+                self.norm().to_f64().unwrap_or(0.0)
+            )))
+        }
+    }
+
+    /// `q/|q|`.
+    ///
+    /// # Preconditions
+    /// `q` is finite and non-zero; otherwise the result is NaN. Use
+    /// [`try_normalize`](Self::try_normalize) to get an error instead.
+    #[inline(always)]
+    pub fn normalize(self) -> Self {
+        self / self.norm()
+    }
+
+    /// [`normalize`](Self::normalize), or an error for a zero or non-finite quaternion.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// assert!(Quaternion::<f64>::zero().try_normalize().is_err());
+    /// assert_eq!(Quaternion::new(0.0, 0.0, 2.0, 0.0).try_normalize().unwrap(), Quaternion::j());
+    /// ```
+    #[inline]
+    pub fn try_normalize(self) -> Result<Self> {
+        self.check("quaternion")?;
+        Ok(self.normalize())
+    }
+
+    /// Errors for a non-finite or zero quaternion, naming it `what`.
+    #[inline]
+    pub(crate) fn check(self, what: &'static str) -> Result<()> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite { what });
+        }
+        if self.w == T::zero() && self.x == T::zero() && self.y == T::zero() && self.z == T::zero() {
+            return Err(Error::ZeroNorm { what });
+        }
+        Ok(())
+    }
+}

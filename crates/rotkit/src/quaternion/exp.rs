@@ -1,0 +1,71 @@
+//! The exponential map and its inverse (the notes §4 and §10).
+
+use super::Quaternion;
+use crate::scalar::{norm3, sinc};
+use crate::Real;
+
+/// # Exponential map
+impl<T: Real> Quaternion<T> {
+    /// `exp(w + v) = e^w (cos|v| + sin|v| v/|v|)`.
+    ///
+    /// Near `v = 0` the factor `sin|v|/|v|` comes from its Taylor series, so tiny
+    /// vectors keep full relative precision instead of dividing 0 by 0.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let t = 0.3_f64;
+    /// let e = Quaternion::new(0.0, 0.0, 0.0, t).exp();
+    /// assert!((e.w - t.cos()).abs() < 1e-16 && (e.z - t.sin()).abs() < 1e-16);
+    /// ```
+    #[inline]
+    pub fn exp(self) -> Self {
+        let n = norm3(self.x, self.y, self.z);
+        let ew = self.w.exp();
+        let s = ew * sinc(n);
+        Self::new(ew * n.cos(), s * self.x, s * self.y, s * self.z)
+    }
+
+    /// `log q = ln|q| + atan2(|v|, w) v/|v|`, the principal logarithm.
+    ///
+    /// The angle comes from `atan2`, accurate for every `w`, where `acos(w/|q|)`
+    /// loses half the digits near 0 and π. For a negative real `q` (no vector
+    /// part) the axis is undefined; rotkit picks `i`, so `log(−1) = π i`.
+    /// `log 0` is `-inf`.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(0.5, -1.0, 2.0, 0.25);
+    /// let r = q.log().exp();
+    /// assert!((r - q).norm() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn log(self) -> Self {
+        let n = norm3(self.x, self.y, self.z);
+        let qn = self.norm();
+        let lw = qn.ln();
+        if n == T::zero() {
+            if self.w < T::zero() {
+                return Self::new(lw, T::PI(), T::zero(), T::zero());
+            }
+            return Self::new(lw, T::zero(), T::zero(), T::zero());
+        }
+        // atan2(n, w)/n stays accurate as n -> 0 (it tends to 1/w): no cancellation.
+        let s = n.atan2(self.w) / n;
+        Self::new(lw, s * self.x, s * self.y, s * self.z)
+    }
+
+    /// `q^t = exp(t log q)`, for any real `t`. `0^t` is 0 for `t > 0`.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert!((q.powf(2.0) - q * q).norm() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn powf(self, t: T) -> Self {
+        if self == Self::zero() {
+            return if t > T::zero() { Self::zero() } else { (self.log() * t).exp() };
+        }
+        (self.log() * t).exp()
+    }
+}

@@ -1,0 +1,67 @@
+//! The float trait every rotkit type is generic over.
+
+use core::fmt::{Debug, Display};
+use num_traits::{Float, FloatConst};
+
+/// `f32` or `f64`: the scalar of every rotkit type.
+///
+/// One generic code path serves both widths, so each formula is written once.
+pub trait Real:
+    Float + FloatConst + Debug + Display + Default + Send + Sync + 'static + core::iter::Sum
+{
+    /// Converts a literal. Exact for the small constants used by the Taylor branches.
+    fn c(x: f64) -> Self;
+    /// Machine epsilon of the type.
+    fn eps() -> Self {
+        Self::epsilon()
+    }
+}
+
+impl Real for f32 {
+    #[inline(always)]
+    fn c(x: f64) -> Self {
+        x as f32
+    }
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn c(x: f64) -> Self {
+        x
+    }
+}
+
+/// `sin(x)/x`, accurate near 0, where a Taylor branch avoids the 0/0.
+#[inline]
+pub fn sinc<T: Real>(x: T) -> T {
+    // Below x^2 < eps the quadratic term is already below half an ulp of 1;
+    // the quartic branch keeps full precision up to x ~ eps^(1/4).
+    let x2 = x * x;
+    if x2 < T::eps().sqrt() {
+        T::one() - x2 / T::c(6.0) + x2 * x2 / T::c(120.0)
+    } else {
+        x.sin() / x
+    }
+}
+
+/// `hypot` of four numbers without overflow or underflow: the scale is the largest magnitude.
+#[inline]
+pub fn norm4<T: Real>(a: T, b: T, c: T, d: T) -> T {
+    let n2 = a * a + b * b + c * c + d * d;
+    // Fast path: no overflow or gradual underflow in the squares.
+    if n2.is_finite() && n2 > T::min_positive_value() / T::eps() {
+        return n2.sqrt();
+    }
+    let m = a.abs().max(b.abs()).max(c.abs()).max(d.abs());
+    if m == T::zero() || !m.is_finite() {
+        return if n2.is_nan() && !m.is_infinite() { n2 } else { m };
+    }
+    let (a, b, c, d) = (a / m, b / m, c / m, d / m);
+    m * (a * a + b * b + c * c + d * d).sqrt()
+}
+
+/// `hypot` of three numbers without overflow or underflow.
+#[inline]
+pub fn norm3<T: Real>(a: T, b: T, c: T) -> T {
+    norm4(a, b, c, T::zero())
+}

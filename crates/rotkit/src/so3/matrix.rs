@@ -1,0 +1,188 @@
+//! Rotation matrices, both ways.
+
+use super::UnitQuaternion;
+use crate::{Error, Quaternion, Real, Result};
+
+type M3<T> = [[T; 3]; 3];
+
+/// `det M`.
+#[inline(always)]
+pub fn det3<T: Real>(m: &M3<T>) -> T {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// The largest `|(M Mᵀ − I)_ij|`.
+#[inline(always)]
+fn orthogonality_residual<T: Real>(m: &M3<T>) -> T {
+    let mut r = T::zero();
+    for i in 0..3 {
+        for j in i..3 {
+            let g = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+            let e = if i == j { g - T::one() } else { g };
+            r = r.max(e.abs());
+        }
+    }
+    r
+}
+
+/// The orthogonal polar factor of `m`: the rotation nearest to `m` in the Frobenius norm
+/// (`U Vᵀ` of the SVD), for `det m > 0`.
+///
+/// Newton's iteration `X ← (ζX + X⁻ᵀ/ζ)/2` with Higham's Frobenius scaling
+/// `ζ = (‖X⁻¹‖/‖X‖)^½` (Higham, *Functions of Matrices*, 2008, §8.6), which
+/// converges quadratically and keeps `det > 0`.
+pub fn polar3<T: Real>(m: &M3<T>) -> Result<M3<T>> {
+    let mut x = *m;
+    for _ in 0..100 {
+        let inv_t = inverse_transpose(&x)?;
+        let fx = frob(&x);
+        let fi = frob(&inv_t);
+        let zeta = (fi / fx).sqrt();
+        let mut next = x;
+        let mut change = T::zero();
+        for i in 0..3 {
+            for j in 0..3 {
+                next[i][j] = (zeta * x[i][j] + inv_t[i][j] / zeta) * T::c(0.5);
+                change = change.max((next[i][j] - x[i][j]).abs());
+            }
+        }
+        x = next;
+        if change <= T::c(4.0) * T::eps() {
+            break;
+        }
+    }
+    Ok(x)
+}
+
+fn frob<T: Real>(m: &M3<T>) -> T {
+    let mut s = T::zero();
+    for r in m {
+        for v in r {
+            s = s + *v * *v;
+        }
+    }
+    s.sqrt()
+}
+
+fn inverse_transpose<T: Real>(m: &M3<T>) -> Result<M3<T>> {
+    let d = det3(m);
+    if !(d.abs() > T::zero()) || !d.is_finite() {
+        return Err(Error::NotProperRotation { det: d.to_f64().unwrap_or(f64::NAN) });
+    }
+    // (M⁻¹)ᵀ = cof(M)/det M.
+    let c = |a: usize, b: usize, e: usize, f: usize| m[a][b] * m[e][f] - m[a][f] * m[e][b];
+    Ok([
+        [c(1, 1, 2, 2) / d, -c(1, 0, 2, 2) / d, c(1, 0, 2, 1) / d],
+        [-c(0, 1, 2, 2) / d, c(0, 0, 2, 2) / d, -c(0, 0, 2, 1) / d],
+        [c(0, 1, 1, 2) / d, -c(0, 0, 1, 2) / d, c(0, 0, 1, 1) / d],
+    ])
+}
+
+/// How far from orthogonal a matrix may be and still be read as is, without projection.
+fn orthogonal_tol<T: Real>() -> T {
+    // f64: 1e-12, as scipy's check; f32: a few ulps above rounding noise.
+    if T::eps() < T::c(1e-10) {
+        T::c(1e-12)
+    } else {
+        T::c(1e-6)
+    }
+}
+
+/// # Rotation matrices
+impl<T: Real> UnitQuaternion<T> {
+    /// The rotation matrix, row-major, with `M v == q v q*`:
+    ///
+    /// ```text
+    /// [ 1 − 2(y² + z²)   2(xy − wz)       2(xz + wy)     ]
+    /// [ 2(xy + wz)       1 − 2(x² + z²)   2(yz − wx)     ]
+    /// [ 2(xz − wy)       2(yz + wx)       1 − 2(x² + y²) ]
+    /// ```
+    #[inline(always)]
+    pub fn to_matrix(self) -> M3<T> {
+        let Quaternion { w, x, y, z } = self.0;
+        let one = T::one();
+        let two = T::c(2.0);
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, xz, yz) = (x * y, x * z, y * z);
+        let (wx, wy, wz) = (w * x, w * y, w * z);
+        [
+            [one - two * (yy + zz), two * (xy - wz), two * (xz + wy)],
+            [two * (xy + wz), one - two * (xx + zz), two * (yz - wx)],
+            [two * (xz - wy), two * (yz + wx), one - two * (xx + yy)],
+        ]
+    }
+
+    /// From a proper orthogonal matrix, by Shepperd's method as refined by Markley
+    /// (J. Guidance 31(2), 2008): build the quaternion from the largest of
+    /// `w, x, y, z`, read off the diagonal and trace, so that no component is
+    /// found by dividing by a small number.
+    ///
+    /// # Preconditions
+    /// `m` is orthogonal with `det m = 1`. [`try_from_matrix`](Self::try_from_matrix) checks and projects.
+    #[inline(always)]
+    pub fn from_matrix_unchecked(m: &M3<T>) -> Self {
+        let one = T::one();
+        let tr = m[0][0] + m[1][1] + m[2][2];
+        let q = if tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2] {
+            Quaternion::new(one + tr, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1])
+        } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+            Quaternion::new(
+                m[2][1] - m[1][2],
+                one - tr + T::c(2.0) * m[0][0],
+                m[1][0] + m[0][1],
+                m[2][0] + m[0][2],
+            )
+        } else if m[1][1] >= m[2][2] {
+            Quaternion::new(
+                m[0][2] - m[2][0],
+                m[0][1] + m[1][0],
+                one - tr + T::c(2.0) * m[1][1],
+                m[2][1] + m[1][2],
+            )
+        } else {
+            Quaternion::new(
+                m[1][0] - m[0][1],
+                m[0][2] + m[2][0],
+                m[1][2] + m[2][1],
+                one - tr + T::c(2.0) * m[2][2],
+            )
+        };
+        Self(q.normalize())
+    }
+
+    /// From any 3×3 matrix with `det > 0`: an orthogonal one is read directly
+    /// (Shepperd/Markley); a non-orthogonal one is first projected to the nearest
+    /// rotation by [`polar3`]. A reflection, singular or non-finite matrix is an error.
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// let m = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    /// let q = UnitQuaternion::<f64>::try_from_matrix(&m).unwrap().quaternion();
+    /// assert!((q.w - 0.5f64.sqrt()).abs() < 1e-15 && (q.z - 0.5f64.sqrt()).abs() < 1e-15);
+    /// let reflection = [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    /// assert!(UnitQuaternion::<f64>::try_from_matrix(&reflection).is_err());
+    /// ```
+    pub fn try_from_matrix(m: &M3<T>) -> Result<Self> {
+        if !m.iter().flatten().all(|v| v.is_finite()) {
+            return Err(Error::NonFinite { what: "matrix" });
+        }
+        let det = det3(m);
+        if !(det > T::zero()) {
+            return Err(Error::NotProperRotation { det: det.to_f64().unwrap_or(f64::NAN) });
+        }
+        if orthogonality_residual(m) <= orthogonal_tol() {
+            return Ok(Self::from_matrix_unchecked(m));
+        }
+        // Scale first so that tiny or huge matrices do not under/overflow the iteration.
+        let s = det.cbrt();
+        let mut scaled = *m;
+        for r in scaled.iter_mut() {
+            for v in r.iter_mut() {
+                *v = *v / s;
+            }
+        }
+        let r = polar3(&scaled)?;
+        Ok(Self::from_matrix_unchecked(&r))
+    }
+}
