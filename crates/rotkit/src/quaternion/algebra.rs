@@ -10,7 +10,7 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use rotkit::Quaternion;
-    /// let q = Quaternion::new(-3.14, 2.718, 1.618, -0.618);
+    /// let q = Quaternion::new(-3.14_f64, 2.718, 1.618, -0.618);
     /// assert!(((q * q.conj()).w - 20.246972).abs() < 1e-6);
     /// ```
     #[inline(always)]
@@ -44,7 +44,7 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use rotkit::Quaternion;
-    /// let q = Quaternion::new(-3.14, 2.718, 1.618, -0.618);
+    /// let q = Quaternion::new(-3.14_f64, 2.718, 1.618, -0.618);
     /// let one = q * q.inverse();
     /// assert!((one.w - 1.0).abs() < 1e-15 && one.x.abs() < 1e-15);
     /// ```
