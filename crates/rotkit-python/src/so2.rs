@@ -25,6 +25,11 @@ fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, Py
     binary::<T, 2, 1, 2>(py, ("rotations", a), ("t", t), |r, t, o| k::powf(r, t.as_flattened(), o))
 }
 
+fn matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    unary::<T, 2, 4>(py, "z", a, k::matrix)
+}
+
+float_fn!(so2_matrix, matrix, (z));
 float_fn!(so2_from_angle, from_angle, (angle));
 float_fn!(so2_from_complex, from_complex, (z));
 float_fn!(so2_angle, angle, (r));
@@ -43,6 +48,7 @@ fn so2_from_matrix<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyR
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(so2_from_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(so2_from_complex, m)?)?;
     m.add_function(wrap_pyfunction!(so2_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(so2_angle, m)?)?;

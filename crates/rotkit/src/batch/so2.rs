@@ -51,3 +51,11 @@ pub fn apply<T: Real>(r: &[C<T>], p: &[C<T>], o: &mut [C<T>]) {
 pub fn powf<T: Real>(r: &[C<T>], t: &[T], o: &mut [C<T>]) {
     zip_map(r, t, o, |r, t| out(uc(r).powf(*t)));
 }
+
+/// The 2×2 matrices `[[a, −b], [b, a]]` of `a + bi`, row-major.
+pub fn matrix<T: Real>(z: &[C<T>], o: &mut [[T; 4]]) {
+    map(z, o, |z| {
+        let m = crate::so2::complex_matrix(Complex::new(z[0], z[1]));
+        [m[0][0], m[0][1], m[1][0], m[1][1]]
+    });
+}

@@ -1,0 +1,28 @@
+"""rotkit: rotations for robotics.
+
+Unit complex numbers for 2D (:class:`Rotation2D`), quaternions for 3D
+(:class:`Quaternion`, :class:`Rotation`), with a Rust core and a NumPy API.
+
+Conventions (see docs/conventions.md): Hamilton product (``ij = k``); active
+rotations; ``Quaternion`` is ``w, x, y, z``; ``Rotation.from_quat``/``as_quat``
+are scalar-last like scipy unless ``scalar_first=True``; Euler sequences in upper
+case are intrinsic, lower case extrinsic; radians unless ``degrees=True``.
+"""
+
+from ._rotkit import get_num_threads, set_num_threads
+from .exceptions import GimbalLockWarning
+from .quaternion import Quaternion
+from .rotation import Rotation
+from .so2 import Rotation2D, complex_matrix
+
+__all__ = [
+    "GimbalLockWarning",
+    "Quaternion",
+    "Rotation",
+    "Rotation2D",
+    "complex_matrix",
+    "get_num_threads",
+    "set_num_threads",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,551 @@
+"""3D rotations: ``rotkit.Rotation``, a drop-in for ``scipy.spatial.transform.Rotation``.
+
+A ``Rotation`` stores unit quaternions of shape ``(..., 4)`` in scalar-last order
+``x, y, z, w``, as scipy does. Rotations are active: ``R.apply(v)`` turns ``v``.
+``(A * B).apply(v) == A.apply(B.apply(v))``. Every formula is in the Rust core.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from . import _rotkit as _rk
+from ._arrays import angles_in, angles_out, as_real, broadcast_pair, common_dtype, flat, last_dim
+from .exceptions import GimbalLockWarning
+
+__all__ = ["Rotation"]
+
+
+def _wrap(quat: np.ndarray) -> "Rotation":
+    r = object.__new__(Rotation)
+    r._quat = quat
+    return r
+
+
+def _gimbal(locked: bool, suppress: bool) -> None:
+    if locked and not suppress:
+        warnings.warn(
+            "Gimbal lock detected. Setting third angle to zero since it is not possible "
+            "to uniquely determine all angles.",
+            GimbalLockWarning,
+            stacklevel=3,
+        )
+
+
+def _num(num, name: str) -> int:
+    if isinstance(num, bool) or not isinstance(num, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer or None, got {type(num).__name__}")
+    if num < 0:
+        raise ValueError(f"{name} must be non-negative, got {num}")
+    return int(num)
+
+
+class Rotation:
+    """Rotations in 3 dimensions, stored as unit quaternions.
+
+    The same interface as ``scipy.spatial.transform.Rotation``: ``from_*``
+    constructors, ``as_*`` readers, ``apply``, ``*``, ``inv``, ``**``, indexing and
+    pickling, plus ``slerp``, ``angle_to``, ``as_quaternion`` and scipy interop.
+
+    Parameters
+    ----------
+    quat : array_like, shape (..., 4)
+        Quaternions in scalar-last order unless ``scalar_first``.
+    normalize : bool
+        Normalize ``quat`` (the default). ``False`` trusts that it is unit.
+    copy : bool
+        Accepted for scipy compatibility; the input is never modified either way.
+    scalar_first : bool
+        Read ``quat`` as ``w, x, y, z``.
+
+    Examples
+    --------
+    >>> import rotkit as rk
+    >>> r = rk.Rotation.from_euler("ZYX", [68, 122, 248], degrees=True)
+    >>> r.as_quat(scalar_first=True).round(8)
+    array([ 0.18071281,  0.60670195, -0.18071281, -0.75272738])
+    """
+
+    __slots__ = ("_quat", "__weakref__")
+
+    def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
+        q = as_real(quat, "quat")
+        last_dim(q, 4, "quat", "quaternions")
+        if normalize:
+            self._quat = _rk.so3_from_quat(flat(q, 4), bool(scalar_first)).reshape(q.shape)
+        else:
+            q = q[..., [1, 2, 3, 0]] if scalar_first else q
+            self._quat = np.array(q, copy=True)
+
+    # ================================================================== construction
+    @staticmethod
+    def from_quat(quat, *, scalar_first: bool = False) -> "Rotation":
+        """From quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z`` with
+        ``scalar_first=True``), normalized. ValueError on a zero or non-finite one."""
+        q = as_real(quat, "quat")
+        if q.ndim == 0 or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+        return _wrap(_rk.so3_from_quat(flat(q, 4), bool(scalar_first)).reshape(q.shape))
+
+    @staticmethod
+    def from_matrix(matrix, *, assume_valid: bool = False) -> "Rotation":
+        """From rotation matrices, shape ``(..., 3, 3)``.
+
+        An orthogonal matrix is read by Shepperd/Markley's method; a non-orthogonal
+        one is first projected to the nearest rotation (the polar factor). A matrix
+        with ``det <= 0`` (reflection or singular) or non-finite entries raises
+        ValueError. ``assume_valid`` is accepted for scipy compatibility and changes
+        nothing: rotkit always checks (it costs little and never gives a wrong answer)."""
+        m = as_real(matrix, "matrix")
+        if m.ndim < 2 or m.shape[-2:] != (3, 3):
+            raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
+        return _wrap(_rk.so3_from_matrix(flat(m, 9)).reshape(m.shape[:-2] + (4,)))
+
+    @staticmethod
+    def from_rotvec(rotvec, degrees: bool = False) -> "Rotation":
+        """From rotation vectors (axis × angle), shape ``(..., 3)``."""
+        v = angles_in(rotvec, "rotvec", degrees)
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+        return _wrap(_rk.so3_from_rotvec(flat(v, 3)).reshape(v.shape[:-1] + (4,)))
+
+    @staticmethod
+    def from_mrp(mrp) -> "Rotation":
+        """From modified Rodrigues parameters ``n tan(θ/4)``, shape ``(..., 3)``."""
+        p = as_real(mrp, "mrp")
+        if p.ndim == 0 or p.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
+        return _wrap(_rk.so3_from_mrp(flat(p, 3)).reshape(p.shape[:-1] + (4,)))
+
+    @staticmethod
+    def from_euler(seq: str, angles, degrees: bool = False) -> "Rotation":
+        """From Euler angles.
+
+        Parameters
+        ----------
+        seq : str
+            1 to 3 letters of ``xyz``: upper case intrinsic (``"ZYX"`` = z-y'-x''),
+            lower case extrinsic.
+        angles : float or array_like, shape (..., len(seq))
+            Radians unless ``degrees``. For one axis, shape ``(N,)`` gives N rotations.
+        """
+        if not isinstance(seq, str):
+            raise TypeError(f"seq must be a str, got {type(seq).__name__}")
+        n_axes, _ = _rk.euler_check(seq)
+        a = angles_in(angles, "angles", degrees)
+        single = False
+        if a.ndim == 0:
+            if n_axes != 1:
+                raise ValueError(f"Expected `angles` to have shape (..., {n_axes}) for seq {seq!r}, got a scalar")
+            single, a = True, a.reshape(1)
+        elif n_axes == 1 and a.ndim == 1:
+            a = a[:, None]
+        if a.shape[-1] != n_axes:
+            raise ValueError(
+                f"Expected last dimension of `angles` to match number of sequence axes specified, "
+                f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)"
+            )
+        out = _rk.so3_from_euler(seq, flat(a, n_axes))
+        return _wrap(out.reshape(4) if single else out.reshape(a.shape[:-1] + (4,)))
+
+    @staticmethod
+    def from_davenport(axes, order: str, angles, degrees: bool = False) -> "Rotation":
+        """From Davenport angles about ``axes`` (shape ``(3, 3)``, each row an axis; consecutive
+        axes orthogonal), ``order`` ``'e'``/``'extrinsic'`` or ``'i'``/``'intrinsic'``."""
+        intrinsic = _order(order)
+        ax = _davenport_axes(axes)
+        n = ax.shape[-2]
+        a = angles_in(angles, "angles", degrees)
+        single = False
+        if a.ndim == 0:
+            if n != 1:
+                raise ValueError(f"Expected `angles` to have shape (..., {n}), got a scalar")
+            single, a = True, a.reshape(1)
+        elif n == 1 and a.ndim == 1:
+            a = a[:, None]
+        if a.shape[-1] != n:
+            raise ValueError(f"Expected `angles` to match the {n} axes, got shape {a.shape}")
+        # Pad to three axes with zero angles: a zero turn about any axis is the identity.
+        dt = common_dtype(ax, a)
+        if n < 3:
+            pad_axes = np.zeros(ax.shape[:-2] + (3, 3), dtype=dt)
+            pad_axes[..., :n, :] = ax
+            for i in range(n, 3):
+                pad_axes[..., i, :] = _any_orthogonal(pad_axes[..., i - 1, :])
+            ax = pad_axes
+            a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - n,), dtype=a.dtype)], axis=-1)
+        fa, fb, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), a.astype(dt, copy=False), 9, 3, ("axes", "angles"))
+        out = _rk.so3_from_davenport(fa, intrinsic, fb)
+        return _wrap(out.reshape(4) if single else out.reshape(shape + (4,)))
+
+    @staticmethod
+    def identity(num: int | None = None, *, shape=None) -> "Rotation":
+        """The identity rotation, ``num`` of them, or an array of ``shape``."""
+        if num is not None and shape is not None:
+            raise ValueError("give num or shape, not both")
+        if shape is not None:
+            shp = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
+        else:
+            shp = () if num is None else (_num(num, "num"),)
+        q = np.zeros(shp + (4,))
+        q[..., 3] = 1.0
+        return _wrap(q)
+
+    @staticmethod
+    def random(num: int | None = None, rng=None, *, shape=None, random_state=None) -> "Rotation":
+        """Rotations uniformly distributed on SO(3) (normalized Gaussian quaternions).
+
+        ``rng`` is a seed, a ``numpy.random.Generator`` or ``RandomState``."""
+        if rng is None:
+            rng = random_state
+        if num is not None and shape is not None:
+            raise ValueError("give num or shape, not both")
+        if shape is not None:
+            shp = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
+        else:
+            shp = () if num is None else (_num(num, "num"),)
+        g = rng if isinstance(rng, (np.random.Generator, np.random.RandomState)) else np.random.default_rng(rng)
+        q = g.normal(size=shp + (4,))
+        return Rotation.from_quat(q)
+
+    @staticmethod
+    def concatenate(rotations) -> "Rotation":
+        """Join rotations (single or batched) into one batch."""
+        if isinstance(rotations, Rotation):
+            return _wrap(np.atleast_2d(rotations._quat).copy())
+        rots = list(rotations)
+        if not all(isinstance(r, Rotation) for r in rots):
+            raise TypeError("input must contain Rotation objects only")
+        if not rots:
+            return _wrap(np.zeros((0, 4)))
+        return _wrap(np.concatenate([np.atleast_2d(r._quat) for r in rots]))
+
+    @classmethod
+    def create_group(cls, group: str, axis: str = "Z") -> "Rotation":
+        """A finite rotation group: ``'I'``, ``'O'``, ``'T'``, ``'Dn'`` or ``'Cn'`` (see scipy)."""
+        from ._groups import create_group
+
+        return create_group(cls, group, axis)
+
+    # ================================================================== readers
+    def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
+        """Unit quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z``).
+        ``canonical`` picks ``w >= 0`` (ties broken by the first non-zero of x, y, z)."""
+        q = self._quat
+        if not canonical and not scalar_first:
+            return q.copy()
+        return _rk.so3_to_quat(flat(q, 4), bool(canonical), bool(scalar_first)).reshape(q.shape)
+
+    def as_matrix(self, out=None) -> np.ndarray:
+        """Rotation matrices, shape ``(..., 3, 3)``, into ``out`` if given (same shape and dtype,
+        C-contiguous), which avoids allocating for large batches."""
+        q = self._quat
+        if out is None:
+            return _rk.so3_to_matrix(flat(q, 4)).reshape(q.shape[:-1] + (3, 3))
+        _check_out(out, q.shape[:-1] + (3, 3), q.dtype)
+        _rk.so3_to_matrix(flat(q, 4), out.reshape(-1, 9))
+        return out
+
+    def as_rotvec(self, degrees: bool = False) -> np.ndarray:
+        """Rotation vectors, shape ``(..., 3)``, with angle in [0, π]."""
+        q = self._quat
+        return angles_out(_rk.so3_to_rotvec(flat(q, 4)).reshape(q.shape[:-1] + (3,)), degrees)
+
+    def as_mrp(self) -> np.ndarray:
+        """Modified Rodrigues parameters, shape ``(..., 3)``, of norm ≤ 1."""
+        q = self._quat
+        return _rk.so3_to_mrp(flat(q, 4)).reshape(q.shape[:-1] + (3,))
+
+    def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
+        """Euler angles for a 3-axis ``seq``, shape ``(..., 3)``, by Bernardes & Viollet (2022).
+
+        Tait–Bryan ranges [−π, π] × [−π/2, π/2] × [−π, π]; proper Euler [−π, π] × [0, π] × [−π, π].
+        At gimbal lock a :class:`GimbalLockWarning` is raised unless ``suppress_warnings``."""
+        if not isinstance(seq, str):
+            raise TypeError(f"seq must be a str, got {type(seq).__name__}")
+        if len(seq) != 3:
+            raise ValueError(f"Expected 3 axes, got {seq!r}.")
+        q = self._quat
+        ang, locked = _rk.so3_to_euler(seq, flat(q, 4))
+        _gimbal(locked, suppress_warnings)
+        return angles_out(ang.reshape(q.shape[:-1] + (3,)), degrees)
+
+    def as_davenport(self, axes, order: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
+        """Davenport angles about ``axes`` (shape ``(3, 3)``, consecutive axes orthogonal)."""
+        intrinsic = _order(order)
+        ax = _davenport_axes(axes)
+        if ax.shape[-2] != 3:
+            raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+        q = self._quat
+        dt = q.dtype
+        fa, fq, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), q, 9, 4, ("axes", "rotations"))
+        ang, locked = _rk.so3_to_davenport(fa, intrinsic, fq)
+        _gimbal(locked, suppress_warnings)
+        return angles_out(ang.reshape(shape + (3,)), degrees)
+
+    def as_quaternion(self):
+        """The unit quaternions as a :class:`rotkit.Quaternion` (``w, x, y, z``), for the algebra."""
+        from .quaternion import Quaternion
+
+        return Quaternion.from_xyzw(self._quat)
+
+    # ================================================================== operations
+    def apply(self, vectors, inverse: bool = False, out=None) -> np.ndarray:
+        """Turn vectors, shape ``(..., 3)``, by the rotations (``q v q*``), or by their
+        inverses. One rotation with N vectors, N with N, or N with one. ``out`` is
+        an optional preallocated result array."""
+        v = as_real(vectors, "vectors")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+        q = self._quat
+        if v.dtype != q.dtype:
+            dt = common_dtype(q, v)
+            q, v = q.astype(dt, copy=False), v.astype(dt, copy=False)
+        sq, sv = q.shape[:-1], v.shape[:-1]
+        if sq != sv and sq and sv and int(np.prod(sq)) != 1 and int(np.prod(sv)) != 1:
+            try:
+                np.broadcast_shapes(sq, sv)
+            except ValueError:
+                raise ValueError(
+                    "Expected equal numbers of rotations and vectors, or a single rotation, or a single "
+                    f"vector, got {sq} rotations and {sv} vectors."
+                ) from None
+        a, b, shape = broadcast_pair(q, v, 4, 3, ("rotations", "vectors"))
+        if out is None:
+            return _rk.so3_apply(a, b, bool(inverse)).reshape(shape + (3,))
+        _check_out(out, shape + (3,), q.dtype)
+        _rk.so3_apply(a, b, bool(inverse), out.reshape(-1, 3))
+        return out
+
+    def __mul__(self, other) -> "Rotation":
+        """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        a, b = self._quat, other._quat
+        if a.dtype != b.dtype:
+            a, b = a.astype(np.float64), b.astype(np.float64)
+        sa, sb = a.shape[:-1], b.shape[:-1]
+        if sa != sb and sa and sb:
+            try:
+                np.broadcast_shapes(sa, sb)
+            except ValueError:
+                raise ValueError(
+                    "Expected equal number of rotations in both or a single rotation in either object, "
+                    f"got {sa} rotations in first and {sb} rotations in second object."
+                ) from None
+        fa, fb, shape = broadcast_pair(a, b, 4, 4, ("self", "other"))
+        return _wrap(_rk.so3_compose(fa, fb).reshape(shape + (4,)))
+
+    def inv(self) -> "Rotation":
+        """The inverse rotations."""
+        q = self._quat
+        return _wrap(_rk.so3_inverse(flat(q, 4)).reshape(q.shape))
+
+    def __pow__(self, n, modulus=None) -> "Rotation":
+        """``R ** n``: the rotation about the same axis by ``n`` times its angle in [0, π].
+        ``n`` is a real number or an array broadcasting with the rotations."""
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        t = as_real(n, "n").astype(self._quat.dtype, copy=False)
+        q = self._quat
+        if t.ndim == 0:
+            tn = float(t)
+            if tn == -1:
+                return self.inv()
+            if tn == 1:
+                return _wrap(q.copy())
+            if tn == 0:
+                return Rotation.identity(shape=q.shape[:-1]) if q.ndim > 1 else Rotation.identity()
+        a, tt, shape = broadcast_pair(q, t[..., None], 4, 1, ("rotations", "n"))
+        return _wrap(_rk.so3_powf(a, tt).reshape(shape + (4,)))
+
+    def magnitude(self) -> np.ndarray:
+        """Rotation angles in [0, π], ``2·atan2(|v|, |w|)``."""
+        q = self._quat
+        m = _rk.so3_magnitude(flat(q, 4)).reshape(q.shape[:-1])
+        return m[()] if m.ndim == 0 else m
+
+    def angle_to(self, other: "Rotation") -> np.ndarray:
+        """The geodesic angle to ``other`` in [0, π], accurate at tiny angles."""
+        if not isinstance(other, Rotation):
+            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        a, b = self._quat, other._quat
+        dt = common_dtype(a, b)
+        fa, fb, shape = broadcast_pair(a.astype(dt, copy=False), b.astype(dt, copy=False), 4, 4, ("self", "other"))
+        m = _rk.so3_angle_to(fa, fb).reshape(shape)
+        return m[()] if m.ndim == 0 else m
+
+    def approx_equal(self, other: "Rotation", atol=None, degrees: bool = False) -> np.ndarray:
+        """Whether the rotations are within ``atol`` (default 1e-8 rad) of ``other``."""
+        if not isinstance(other, Rotation):
+            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        if atol is None:
+            if degrees:
+                warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 radians.", stacklevel=2)
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        return (other * self.inv()).magnitude() < atol
+
+    def slerp(self, other: "Rotation", t) -> "Rotation":
+        """Spherical linear interpolation to ``other`` along the shorter arc, elementwise
+        (``t`` broadcasts). ``t = 0`` gives ``self``, ``t = 1`` gives ``other``."""
+        if not isinstance(other, Rotation):
+            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        a, b = self._quat, other._quat
+        tt = as_real(t, "t")
+        dt = common_dtype(a, b)
+        a, b, tt = a.astype(dt, copy=False), b.astype(dt, copy=False), tt.astype(dt, copy=False)
+        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
+        fa = flat(a, 4) if a.ndim == 1 else flat(np.broadcast_to(a, shape + (4,)), 4)
+        fb = flat(b, 4) if b.ndim == 1 else flat(np.broadcast_to(b, shape + (4,)), 4)
+        ft = tt.reshape(1, 1) if tt.ndim == 0 else flat(np.broadcast_to(tt, shape)[..., None], 1)
+        out = _rk.so3_slerp(fa, fb, ft, False).reshape(shape + (4,))
+        return _wrap(out)
+
+    # ================================================================== statistics (see _align.py)
+    def mean(self, weights=None, axis=None) -> "Rotation":
+        """The chordal L2 mean: the top eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (sign-independent)."""
+        from ._align import mean
+
+        return mean(self, weights=weights, axis=axis)
+
+    def reduce(self, left=None, right=None, return_indices: bool = False):
+        """Reduce each rotation by the groups ``left``/``right`` to the one of smallest magnitude (scipy's)."""
+        from ._align import reduce
+
+        return reduce(self, left=left, right=right, return_indices=return_indices)
+
+    @staticmethod
+    def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
+        """The rotation that best maps ``b`` onto ``a`` (Wahba/Kabsch), with rssd (and sensitivity)."""
+        from ._align import align_vectors
+
+        return align_vectors(a, b, weights=weights, return_sensitivity=return_sensitivity)
+
+    # ================================================================== container
+    @property
+    def single(self) -> bool:
+        """Whether this is one rotation rather than a batch."""
+        return self._quat.ndim == 1
+
+    @property
+    def shape(self) -> tuple:
+        """The batch shape; ``()`` for a single rotation."""
+        return self._quat.shape[:-1]
+
+    def __len__(self) -> int:
+        if self._quat.ndim == 1:
+            raise TypeError("Single rotation has no len")
+        return self._quat.shape[0]
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __getitem__(self, indexer) -> "Rotation":
+        if self._quat.ndim == 1:
+            raise TypeError("Single rotation is not subscriptable.")
+        if isinstance(indexer, tuple):
+            indexer = indexer + (slice(None),)
+        q = self._quat[indexer]
+        if q.ndim == 0 or q.shape[-1] != 4:
+            raise IndexError(f"index {indexer!r} does not select whole rotations")
+        return _wrap(np.ascontiguousarray(q))
+
+    def __setitem__(self, indexer, value: "Rotation") -> None:
+        if self._quat.ndim == 1:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        if isinstance(indexer, tuple):
+            indexer = indexer + (slice(None),)
+        self._quat[indexer] = value._quat
+
+    def __iter__(self):
+        if self._quat.ndim == 1:
+            raise TypeError("Single rotation is not iterable.")
+        for i in range(self._quat.shape[0]):
+            yield self[i]
+
+    def __getstate__(self):
+        return (self._quat, self._quat.ndim == 1)
+
+    def __setstate__(self, state):
+        quat, _single = state
+        self._quat = np.array(quat, copy=True)
+
+    def __copy__(self):
+        return _wrap(self._quat.copy())
+
+    def __deepcopy__(self, memo):
+        return _wrap(self._quat.copy())
+
+    def __repr__(self) -> str:
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[0] = "Rotation.from_matrix(" + m[0]
+        for i in range(1, len(m)):
+            m[i] = "                     " + m[i]
+        m[-1] += ")"
+        return "\n".join(m)
+
+    # ================================================================== interop
+    @staticmethod
+    def from_scipy(r) -> "Rotation":
+        """From a ``scipy.spatial.transform.Rotation``."""
+        return Rotation.from_quat(r.as_quat())
+
+    def to_scipy(self):
+        """As a ``scipy.spatial.transform.Rotation`` (scipy imported here, lazily)."""
+        from scipy.spatial.transform import Rotation as ScipyRotation
+
+        return ScipyRotation.from_quat(self._quat)
+
+
+def _order(order) -> bool:
+    """True for intrinsic."""
+    if order in ("e", "extrinsic"):
+        return False
+    if order in ("i", "intrinsic"):
+        return True
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for intrinsic "
+        f"sequences, got {order!r}"
+    )
+
+
+def _davenport_axes(axes) -> np.ndarray:
+    ax = as_real(axes, "axes")
+    if ax.ndim == 1:
+        ax = ax[None, :]
+    if ax.shape[-1] != 3:
+        raise ValueError("Axes must be vectors of length 3.")
+    if ax.shape[-2] < 1 or ax.shape[-2] > 3:
+        raise ValueError(f"Expected up to 3 axes, got {ax.shape[-2]}")
+    n = np.linalg.norm(ax, axis=-1, keepdims=True)
+    if not np.all(np.isfinite(ax)) or np.any(n == 0):
+        raise ValueError("axes must be finite, non-zero vectors")
+    ax = ax / n
+    for i in range(ax.shape[-2] - 1):
+        if np.any(np.abs(np.einsum("...i,...i->...", ax[..., i, :], ax[..., i + 1, :])) >= 1e-7):
+            raise ValueError("Consecutive axes must be orthogonal.")
+    return ax
+
+
+def _any_orthogonal(v: np.ndarray) -> np.ndarray:
+    e = np.zeros_like(v)
+    idx = np.argmin(np.abs(v), axis=-1)
+    np.put_along_axis(e, idx[..., None], 1.0, axis=-1)
+    c = np.cross(v, e)
+    return c / np.linalg.norm(c, axis=-1, keepdims=True)
+
+
+def _check_out(out, shape, dtype) -> None:
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
+    if out.shape != shape or out.dtype != dtype or not out.flags.c_contiguous or not out.flags.writeable:
+        raise ValueError(
+            f"out must be a writeable C-contiguous array of shape {shape} and dtype {dtype}, "
+            f"got shape {out.shape}, dtype {out.dtype}"
+        )

@@ -1,0 +1,219 @@
+"""2D rotations as unit complex numbers (the notes §2–6)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _rotkit as _rk
+from ._arrays import angles_in, angles_out, as_real, broadcast_pair, common_dtype, flat, last_dim
+
+__all__ = ["Rotation2D", "complex_matrix"]
+
+# How far from orthogonal a 2x2 matrix may be (‖MᵀM − I‖_F) and still be read as a rotation.
+_MATRIX_TOL = {np.dtype(np.float64): 1e-6, np.dtype(np.float32): 1e-4}
+
+
+def _complex_parts(z, name: str) -> np.ndarray:
+    """`z` (complex or real, scalar or array) as a `(..., 2)` real array of (re, im)."""
+    if isinstance(z, (str, bytes)):
+        raise TypeError(f"{name} must be complex numbers, got a string {z!r}")
+    a = np.asarray(z)
+    if a.dtype.kind == "c":
+        dt = np.float32 if a.dtype == np.complex64 else np.float64
+        return np.stack([a.real, a.imag], axis=-1).astype(dt, copy=False)
+    r = as_real(a, name)
+    return np.stack([r, np.zeros_like(r)], axis=-1)
+
+
+def complex_matrix(z) -> np.ndarray:
+    """The real 2×2 matrix ``[[a, −b], [b, a]]`` of multiplication by ``z = a + bi``.
+
+    Parameters
+    ----------
+    z : complex or array_like of complex, shape (...)
+
+    Returns
+    -------
+    ndarray, shape (..., 2, 2)
+
+    Examples
+    --------
+    >>> import rotkit as rk
+    >>> rk.complex_matrix(1j)
+    array([[ 0., -1.],
+           [ 1.,  0.]])
+    """
+    p = _complex_parts(z, "z")
+    return _rk.so2_matrix(flat(p, 2)).reshape(p.shape[:-1] + (2, 2))
+
+
+def _wrap(z: np.ndarray) -> "Rotation2D":
+    r = object.__new__(Rotation2D)
+    r._z = z
+    return r
+
+
+class Rotation2D:
+    """Rotations of the plane, stored as unit complex numbers ``cos θ + i sin θ``.
+
+    Build one with :meth:`from_angle`, :meth:`from_complex` or :meth:`from_matrix`.
+    A scalar input gives a single rotation (``shape == ()``); an array gives a batch.
+    Positive angles turn counter-clockwise.
+
+    Examples
+    --------
+    >>> import rotkit as rk
+    >>> r = rk.Rotation2D.from_angle(30, degrees=True)
+    >>> r.apply(2 - 2j)
+    (2.732050807568877-0.7320508075688773j)
+    """
+
+    __slots__ = ("_z",)
+
+    def __init__(self, *args, **kwargs):
+        raise TypeError("build a Rotation2D with from_angle, from_complex or from_matrix")
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def from_angle(cls, theta, degrees: bool = False) -> "Rotation2D":
+        """``e^{iθ}``. ``theta`` : float or array_like, shape (...)."""
+        t = angles_in(theta, "theta", degrees)
+        return _wrap(_rk.so2_from_angle(flat(t[..., None], 1)).reshape(t.shape + (2,)))
+
+    @classmethod
+    def from_complex(cls, z) -> "Rotation2D":
+        """``z/|z|``. ValueError for zero or non-finite ``z``."""
+        p = _complex_parts(z, "z")
+        return _wrap(_rk.so2_from_complex(flat(p, 2)).reshape(p.shape))
+
+    @classmethod
+    def from_matrix(cls, matrix) -> "Rotation2D":
+        """From rotation matrices, shape ``(..., 2, 2)``.
+
+        A matrix within 1e-6 (float32: 1e-4) of orthogonal, ``‖MᵀM − I‖_F``, is
+        projected to the nearest rotation; a reflection, singular matrix or any
+        other matrix is a ValueError."""
+        m = as_real(matrix, "matrix")
+        if m.ndim < 2 or m.shape[-2:] != (2, 2):
+            raise ValueError(f"matrix must have shape (..., 2, 2), got shape {m.shape}")
+        out = _rk.so2_from_matrix(flat(m, 4), _MATRIX_TOL[m.dtype])
+        return _wrap(out.reshape(m.shape[:-2] + (2,)))
+
+    @classmethod
+    def identity(cls, n: int | None = None) -> "Rotation2D":
+        """The identity, or ``n`` of them."""
+        z = np.zeros((2,) if n is None else (_count(n, "n"), 2))
+        z[..., 0] = 1.0
+        return _wrap(z)
+
+    @classmethod
+    def random(cls, n: int | None = None, rng=None) -> "Rotation2D":
+        """Uniformly distributed rotations; ``rng`` is a seed or ``numpy.random.Generator``."""
+        g = np.random.default_rng(rng)
+        t = g.uniform(-np.pi, np.pi, size=None if n is None else _count(n, "n"))
+        return cls.from_angle(t)
+
+    # ------------------------------------------------------------------ conversion
+    def as_angle(self, degrees: bool = False) -> np.ndarray:
+        """The angle in (−π, π] (or degrees), shape ``self.shape``."""
+        a = _rk.so2_angle(flat(self._z, 2)).reshape(self.shape)
+        a = angles_out(a, degrees)
+        return a[()] if a.ndim == 0 else a
+
+    def as_complex(self) -> np.ndarray:
+        """``cos θ + i sin θ`` as complex128 (complex64 for float32)."""
+        c = self._z[..., 0] + 1j * self._z[..., 1]
+        c = c.astype(np.complex64 if self._z.dtype == np.float32 else np.complex128)
+        return c[()] if c.ndim == 0 else c
+
+    def as_matrix(self) -> np.ndarray:
+        """``[[cos θ, −sin θ], [sin θ, cos θ]]``, shape ``(..., 2, 2)``."""
+        return _rk.so2_matrix(flat(self._z, 2)).reshape(self.shape + (2, 2))
+
+    # ------------------------------------------------------------------ operations
+    def apply(self, points):
+        """Turn points: ``(..., 2)`` real arrays, or complex numbers (the same kind comes back)."""
+        is_complex = np.iscomplexobj(points)
+        if is_complex:
+            p = _complex_parts(points, "points")
+        else:
+            p = as_real(points, "points")
+            last_dim(p, 2, "points", "2D points as x, y; or pass complex numbers")
+        z = self._z
+        dt = common_dtype(z, p)
+        a, b, shape = broadcast_pair(z.astype(dt, copy=False), p.astype(dt, copy=False), 2, 2, ("rotations", "points"))
+        out = _rk.so2_apply(a, b).reshape(shape + (2,))
+        if is_complex:
+            c = out[..., 0] + 1j * out[..., 1]
+            return c[()] if c.ndim == 0 else c
+        return out
+
+    def __mul__(self, other):
+        if not isinstance(other, Rotation2D):
+            return NotImplemented
+        dt = common_dtype(self._z, other._z)
+        a, b, shape = broadcast_pair(self._z.astype(dt, copy=False), other._z.astype(dt, copy=False), 2, 2, ("self", "other"))
+        return _wrap(_rk.so2_compose(a, b).reshape(shape + (2,)))
+
+    def inv(self) -> "Rotation2D":
+        """The inverse rotation (the conjugate)."""
+        z = self._z.copy()
+        z[..., 1] = -z[..., 1]
+        return _wrap(z)
+
+    def __pow__(self, t, modulus=None) -> "Rotation2D":
+        """Rotation by ``t`` times the angle in (−π, π]."""
+        if modulus is not None:
+            return NotImplemented
+        t = as_real(t, "t").astype(self._z.dtype, copy=False)
+        a, tt, shape = broadcast_pair(self._z, t[..., None], 2, 1, ("rotations", "t"))
+        return _wrap(_rk.so2_powf(a, tt).reshape(shape + (2,)))
+
+    def slerp(self, other: "Rotation2D", t) -> "Rotation2D":
+        """Interpolate along the shorter arc: ``t = 0`` gives ``self``, ``t = 1`` gives ``other``."""
+        if not isinstance(other, Rotation2D):
+            raise TypeError(f"other must be a Rotation2D, got {type(other).__name__}")
+        return self * ((self.inv() * other) ** t)
+
+    def angle_to(self, other: "Rotation2D") -> np.ndarray:
+        """The unsigned angle between the rotations, in [0, π]."""
+        if not isinstance(other, Rotation2D):
+            raise TypeError(f"other must be a Rotation2D, got {type(other).__name__}")
+        return np.abs((self.inv() * other).as_angle())
+
+    # ------------------------------------------------------------------ container
+    @property
+    def shape(self) -> tuple:
+        return self._z.shape[:-1]
+
+    @property
+    def single(self) -> bool:
+        return self._z.ndim == 1
+
+    def __len__(self) -> int:
+        if self.single:
+            raise TypeError("a single Rotation2D has no len()")
+        return self._z.shape[0]
+
+    def __getitem__(self, idx) -> "Rotation2D":
+        if self.single:
+            raise TypeError("a single Rotation2D cannot be indexed")
+        return _wrap(np.ascontiguousarray(self._z[idx]))
+
+    def __iter__(self):
+        if self.single:
+            raise TypeError("a single Rotation2D is not iterable")
+        for i in range(len(self)):
+            yield self[i]
+
+    def __reduce__(self):
+        return (_wrap, (self._z,))
+
+    def __repr__(self) -> str:
+        return f"Rotation2D.from_angle({np.array2string(np.asarray(self.as_angle()), separator=', ')})"
+
+
+def _count(n, name: str) -> int:
+    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 0:
+        raise ValueError(f"{name} must be a non-negative integer, got {n!r}")
+    return int(n)
