@@ -156,6 +156,9 @@ class Quaternion:
             a = as_real(s, "scalar")
         except TypeError:
             raise TypeError(f"unsupported operand for Quaternion {op}: {type(s).__name__}") from None
+        # Python scalars and integer data take the quaternion's dtype (float32 stays float32).
+        if not isinstance(s, np.ndarray) or s.dtype.kind in "iu":
+            a = a.astype(self._q.dtype, copy=False)
         try:
             np.broadcast_shapes(a.shape, self.shape)
         except ValueError:
