@@ -34,6 +34,31 @@ def _gimbal(locked: bool, suppress: bool) -> None:
         )
 
 
+def _batch_shape(num, shape) -> tuple:
+    """The batch shape from scipy's ``num=`` or ``shape=`` (one of them, or neither for one rotation)."""
+    if num is not None and shape is not None:
+        raise ValueError("Only one of `num` or `shape` can be specified.")
+    if shape is None:
+        return () if num is None else (_num(num, "num"),)
+    if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
+        shape = (shape,)
+    if not isinstance(shape, tuple) or not all(isinstance(d, (int, np.integer)) and not isinstance(d, bool) for d in shape):
+        raise ValueError(f"`shape` must be an int or a tuple of ints or None, got {shape!r}.")
+    if any(d < 0 for d in shape):
+        raise ValueError(f"`shape` must have non-negative entries, got {shape!r}.")
+    return tuple(int(d) for d in shape)
+
+
+def _broadcast(sa: tuple, sb: tuple, message: str) -> tuple:
+    """``np.broadcast_shapes(sa, sb)``, or ValueError with ``message`` (which scipy's tests match)."""
+    if sa == sb:
+        return sa
+    try:
+        return np.broadcast_shapes(sa, sb)
+    except ValueError:
+        raise ValueError(message) from None
+
+
 def _num(num, name: str) -> int:
     if isinstance(num, bool) or not isinstance(num, (int, np.integer)):
         raise TypeError(f"{name} must be an integer or None, got {type(num).__name__}")
@@ -129,26 +154,24 @@ class Rotation:
             1 to 3 letters of ``xyz``: upper case intrinsic (``"ZYX"`` = z-y'-x''),
             lower case extrinsic.
         angles : float or array_like, shape (..., len(seq))
-            Radians unless ``degrees``. For one axis, shape ``(N,)`` gives N rotations.
+            Radians unless ``degrees``. A scalar is one angle (one axis). As in
+            scipy 1.17, the last axis holds the angles of one rotation, so for one
+            axis N rotations take shape ``(N, 1)``.
         """
         if not isinstance(seq, str):
             raise TypeError(f"seq must be a str, got {type(seq).__name__}")
         n_axes, _ = _rk.euler_check(seq)
         a = angles_in(angles, "angles", degrees)
-        single = False
+        # As scipy 1.17: a scalar is one angle; the last axis always holds len(seq) angles.
         if a.ndim == 0:
-            if n_axes != 1:
-                raise ValueError(f"Expected `angles` to have shape (..., {n_axes}) for seq {seq!r}, got a scalar")
-            single, a = True, a.reshape(1)
-        elif n_axes == 1 and a.ndim == 1:
-            a = a[:, None]
+            a = a.reshape(1)
         if a.shape[-1] != n_axes:
             raise ValueError(
-                f"Expected last dimension of `angles` to match number of sequence axes specified, "
-                f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)"
+                "Expected last dimension of `angles` to match number of sequence axes specified, "
+                f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
         out = _rk.so3_from_euler(seq, flat(a, n_axes))
-        return _wrap(out.reshape(4) if single else out.reshape(a.shape[:-1] + (4,)))
+        return _wrap(out.reshape(a.shape[:-1] + (4,)))
 
     @staticmethod
     def from_davenport(axes, order: str, angles, degrees: bool = False) -> "Rotation":
@@ -158,15 +181,15 @@ class Rotation:
         ax = _davenport_axes(axes)
         n = ax.shape[-2]
         a = angles_in(angles, "angles", degrees)
-        single = False
         if a.ndim == 0:
-            if n != 1:
-                raise ValueError(f"Expected `angles` to have shape (..., {n}), got a scalar")
-            single, a = True, a.reshape(1)
-        elif n == 1 and a.ndim == 1:
-            a = a[:, None]
-        if a.shape[-1] != n:
-            raise ValueError(f"Expected `angles` to match the {n} axes, got shape {a.shape}")
+            a = a.reshape(1)
+        try:
+            np.broadcast_shapes(ax.shape[:-1], a.shape)
+            ok = a.shape[-1] == n
+        except ValueError:
+            ok = False
+        if not ok:
+            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
         # Pad to three axes with zero angles: a zero turn about any axis is the identity.
         dt = common_dtype(ax, a)
         if n < 3:
@@ -177,18 +200,12 @@ class Rotation:
             ax = pad_axes
             a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - n,), dtype=a.dtype)], axis=-1)
         fa, fb, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), a.astype(dt, copy=False), 9, 3, ("axes", "angles"))
-        out = _rk.so3_from_davenport(fa, intrinsic, fb)
-        return _wrap(out.reshape(4) if single else out.reshape(shape + (4,)))
+        return _wrap(_rk.so3_from_davenport(fa, intrinsic, fb).reshape(shape + (4,)))
 
     @staticmethod
     def identity(num: int | None = None, *, shape=None) -> "Rotation":
         """The identity rotation, ``num`` of them, or an array of ``shape``."""
-        if num is not None and shape is not None:
-            raise ValueError("give num or shape, not both")
-        if shape is not None:
-            shp = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
-        else:
-            shp = () if num is None else (_num(num, "num"),)
+        shp = _batch_shape(num, shape)
         q = np.zeros(shp + (4,))
         q[..., 3] = 1.0
         return _wrap(q)
@@ -200,12 +217,7 @@ class Rotation:
         ``rng`` is a seed, a ``numpy.random.Generator`` or ``RandomState``."""
         if rng is None:
             rng = random_state
-        if num is not None and shape is not None:
-            raise ValueError("give num or shape, not both")
-        if shape is not None:
-            shp = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
-        else:
-            shp = () if num is None else (_num(num, "num"),)
+        shp = _batch_shape(num, shape)
         g = rng if isinstance(rng, (np.random.Generator, np.random.RandomState)) else np.random.default_rng(rng)
         q = g.normal(size=shp + (4,))
         return Rotation.from_quat(q)
@@ -304,14 +316,8 @@ class Rotation:
             dt = common_dtype(q, v)
             q, v = q.astype(dt, copy=False), v.astype(dt, copy=False)
         sq, sv = q.shape[:-1], v.shape[:-1]
-        if sq != sv and sq and sv and int(np.prod(sq)) != 1 and int(np.prod(sv)) != 1:
-            try:
-                np.broadcast_shapes(sq, sv)
-            except ValueError:
-                raise ValueError(
-                    "Expected equal numbers of rotations and vectors, or a single rotation, or a single "
-                    f"vector, got {sq} rotations and {sv} vectors."
-                ) from None
+        _broadcast(sq, sv, f"Cannot broadcast {sq} rotations to {sv} vectors: `vectors` must have batch "
+                   "shape () or one that broadcasts with the rotations'.")
         a, b, shape = broadcast_pair(q, v, 4, 3, ("rotations", "vectors"))
         if out is None:
             return _rk.so3_apply(a, b, bool(inverse)).reshape(shape + (3,))
@@ -327,14 +333,7 @@ class Rotation:
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
         sa, sb = a.shape[:-1], b.shape[:-1]
-        if sa != sb and sa and sb:
-            try:
-                np.broadcast_shapes(sa, sb)
-            except ValueError:
-                raise ValueError(
-                    "Expected equal number of rotations in both or a single rotation in either object, "
-                    f"got {sa} rotations in first and {sb} rotations in second object."
-                ) from None
+        _broadcast(sa, sb, f"Cannot broadcast {sa} rotations in first to {sb} rotations in second object.")
         fa, fb, shape = broadcast_pair(a, b, 4, 4, ("self", "other"))
         return _wrap(_rk.so3_compose(fa, fb).reshape(shape + (4,)))
 
@@ -345,21 +344,32 @@ class Rotation:
 
     def __pow__(self, n, modulus=None) -> "Rotation":
         """``R ** n``: the rotation about the same axis by ``n`` times its angle in [0, π].
-        ``n`` is a real number or an array broadcasting with the rotations."""
+        ``n`` is a real number (or an array of shape ``()`` or ``(1,)``, as scipy)."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
-        t = as_real(n, "n").astype(self._quat.dtype, copy=False)
         q = self._quat
-        if t.ndim == 0:
-            tn = float(t)
-            if tn == -1:
-                return self.inv()
-            if tn == 1:
-                return _wrap(q.copy())
-            if tn == 0:
-                return Rotation.identity(shape=q.shape[:-1]) if q.ndim > 1 else Rotation.identity()
-        a, tt, shape = broadcast_pair(q, t[..., None], 4, 1, ("rotations", "n"))
-        return _wrap(_rk.so3_powf(a, tt).reshape(shape + (4,)))
+        if isinstance(n, np.ndarray):
+            # As scipy: an array exponent is a scalar in disguise, shape () or (1,); the
+            # result takes the dtype the two promote to.
+            if n.shape == (1,):
+                n = n[0]
+            elif n.ndim != 0:
+                raise ValueError(f"Array exponent must be a scalar, got shape {n.shape}.")
+            t = as_real(n, "n")
+            dt = common_dtype(q, t)
+            q, t = q.astype(dt, copy=False), t.astype(dt, copy=False)
+        else:
+            t = as_real(n, "n").astype(q.dtype, copy=False)
+            if t.ndim != 0:
+                raise ValueError(f"Array exponent must be a scalar, got shape {t.shape}.")
+        tn = float(t)
+        if tn == -1:
+            return _wrap(_rk.so3_inverse(flat(q, 4)).reshape(q.shape))
+        if tn == 1:
+            return _wrap(q.copy())
+        if tn == 0:
+            return _wrap(np.broadcast_to(np.array([0, 0, 0, 1], dtype=q.dtype), q.shape).copy())
+        return _wrap(_rk.so3_powf(flat(q, 4), t.reshape(1, 1)).reshape(q.shape))
 
     def magnitude(self) -> np.ndarray:
         """Rotation angles in [0, π], ``2·atan2(|v|, |w|)``."""
@@ -387,6 +397,9 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
+        sa, sb = self._quat.shape[:-1], other._quat.shape[:-1]
+        _broadcast(sa, sb, f"Expected broadcastable shapes in both rotations, got {sa} rotations in first "
+                   f"and {sb} rotations in second object.")
         return (other * self.inv()).magnitude() < atol
 
     def slerp(self, other: "Rotation", t) -> "Rotation":
@@ -438,7 +451,7 @@ class Rotation:
 
     def __len__(self) -> int:
         if self._quat.ndim == 1:
-            raise TypeError("Single rotation has no len")
+            raise TypeError("Single rotation has no len().")
         return self._quat.shape[0]
 
     def __bool__(self) -> bool:

@@ -4,9 +4,10 @@ The test file ships inside scipy's wheel
 (``scipy/spatial/transform/tests/test_rotation.py``). It is read from the
 installed scipy at test time, never copied into this repository. Three kinds
 of line are rewritten, each by an exact match so that a new scipy that moves
-them fails loudly here instead of silently testing scipy itself:
+them fails loudly here instead of silently testing scipy itself. Each
+rewrite keeps the line count, so tracebacks point at scipy's real lines:
 
-- ``from scipy.spatial.transform import Rotation, Slerp`` -> rotkit's classes;
+- ``from scipy.spatial.transform import Rotation, Slerp`` -> rotkit's classes (tests/scipy_harness/_shims.py);
 - the imports of scipy's private Cython / array-API backend modules -> ``None``
   (only ``test_cython_backend_selection`` used them; it is excluded);
 - ``permutations`` returns a list (pytest deprecates iterators in parametrize);
@@ -28,47 +29,16 @@ EXCLUDED_FILE = pathlib.Path(__file__).resolve().parent.parent / "scipy_excluded
 
 SOURCE = pathlib.Path(scipy.__file__).parent / "spatial" / "transform" / "tests" / "test_rotation.py"
 
-_HEADER = '''
-# ---- rotkit harness: the classes under test and neutralised scipy internals ----
-from rotkit import Rotation
-try:
-    from rotkit import Slerp
-except ImportError:  # rotkit.Slerp is written in python/rotkit/_interp.py
-    class Slerp:
-        def __init__(self, *args, **kwargs):
-            raise NotImplementedError("rotkit.Slerp is not available yet")
-cython_backend = None
-xp_backend = None
-'''
-
-_SHIMS = '''
-# ---- rotkit harness: array-API capability marks are for non-NumPy namespaces only ----
-def make_xp_test_case(*funcs, capabilities_table=None):
-    return lambda func: func
-
-
-def make_xp_pytest_marks(*funcs, capabilities_table=None):
-    return []
-
-
-# The file passes `permutations("xyz")` (an iterator) to parametrize, which the
-# pytest in this venv deprecates (an error under filterwarnings=error); the same
-# values as a list.
-import itertools as _itertools
-
-
-def permutations(iterable, r=None):
-    return list(_itertools.permutations(iterable, r))
-'''
-
 # (exact text in scipy's file, replacement)
 _REWRITES = [
-    ("from scipy.spatial.transform import Rotation, Slerp\n", _HEADER),
-    ("import scipy.spatial.transform._rotation_cy as cython_backend\n", ""),
-    ("import scipy.spatial.transform._rotation_xp as xp_backend\n", ""),
-    ("    make_xp_test_case,\n", ""),
-    ("    make_xp_pytest_marks,\n", ""),
-    ("import scipy._lib.array_api_extra as xpx\n", "import scipy._lib.array_api_extra as xpx\n" + _SHIMS),
+    ("from scipy.spatial.transform import Rotation, Slerp\n", "from _shims import Rotation, Slerp\n"),
+    ("import scipy.spatial.transform._rotation_cy as cython_backend\n", "cython_backend = None\n"),
+    ("import scipy.spatial.transform._rotation_xp as xp_backend\n", "xp_backend = None\n"),
+    (
+        "import scipy._lib.array_api_extra as xpx\n",
+        "import scipy._lib.array_api_extra as xpx; "
+        "from _shims import make_xp_test_case, make_xp_pytest_marks, permutations\n",
+    ),
 ]
 
 
@@ -76,7 +46,7 @@ def patched_source() -> str:
     src = SOURCE.read_text()
     for old, new in _REWRITES:
         n = src.count(old)
-        if n != 1:
+        if n != 1 or new.count("\n") != old.count("\n"):
             raise RuntimeError(f"scipy test file changed: expected {old!r} once in {SOURCE}, found it {n} times")
         src = src.replace(old, new)
     return src

@@ -17,7 +17,18 @@ fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bo
     unary::<T, 4, 4>(py, "quat", a, k::inverse)
 }
 fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
-    try_unary::<T, 9, 4>(py, "matrix", a, k::from_matrix)
+    // scipy's wording, which its own tests match on, in front of the core's message.
+    try_unary::<T, 9, 4>(py, "matrix", a, |m, o| {
+        k::from_matrix(m, o).map_err(|(i, e)| match e {
+            rotkit::Error::NotProperRotation { .. } => (
+                i,
+                rotkit::Error::Invalid(format!(
+                    "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}: {e}"
+                )),
+            ),
+            e => (i, e),
+        })
+    })
 }
 fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
     unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)

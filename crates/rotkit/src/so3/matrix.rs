@@ -94,22 +94,25 @@ impl<T: Real> UnitQuaternion<T> {
     /// The rotation matrix, row-major, with `M v == q v q*`:
     ///
     /// ```text
-    /// [ 1 − 2(y² + z²)   2(xy − wz)       2(xz + wy)     ]
-    /// [ 2(xy + wz)       1 − 2(x² + z²)   2(yz − wx)     ]
-    /// [ 2(xz − wy)       2(yz + wx)       1 − 2(x² + y²) ]
+    /// [ w² + x² − y² − z²   2(xy − wz)          2(xz + wy)        ]
+    /// [ 2(xy + wz)          w² − x² + y² − z²   2(yz − wx)        ]
+    /// [ 2(xz − wy)          2(yz + wx)          w² − x² − y² + z² ]
     /// ```
+    ///
+    /// The diagonal is written as differences of squares rather than `1 − 2(y² + z²)`:
+    /// for a quarter turn such as `(w, z) = (√½, √½)` the squares cancel exactly and the
+    /// entry is exactly 0, where `1 − 2·0.5000000000000001` leaves 2.2e-16 (as scipy does).
     #[inline(always)]
     pub fn to_matrix(self) -> M3<T> {
         let Quaternion { w, x, y, z } = self.0;
-        let one = T::one();
         let two = T::c(2.0);
-        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (wx, wy, wz) = (w * x, w * y, w * z);
         [
-            [one - two * (yy + zz), two * (xy - wz), two * (xz + wy)],
-            [two * (xy + wz), one - two * (xx + zz), two * (yz - wx)],
-            [two * (xz - wy), two * (yz + wx), one - two * (xx + yy)],
+            [xx - yy - zz + ww, two * (xy - wz), two * (xz + wy)],
+            [two * (xy + wz), -xx + yy - zz + ww, two * (yz - wx)],
+            [two * (xz - wy), two * (yz + wx), -xx - yy + zz + ww],
         ]
     }
 
@@ -168,21 +171,37 @@ impl<T: Real> UnitQuaternion<T> {
             return Err(Error::NonFinite { what: "matrix" });
         }
         let det = det3(m);
-        if !(det > T::zero()) {
+        // Judge the determinant of m / max|m_ij|: det(s m) = s³ det m under- or overflows
+        // for tiny or huge s (1e-150 R in f64), while the normalized one is at most 3^(3/2).
+        // Below 64 eps it is rounding noise: the matrix is singular to working precision,
+        // and its "polar factor" would be an arbitrary rotation. (A zero matrix gives NaN.)
+        let big = m.iter().flatten().fold(T::zero(), |a, v| a.max(v.abs()));
+        let mut unit = *m;
+        for v in unit.iter_mut().flatten() {
+            *v = *v / big;
+        }
+        let det_unit = det3(&unit);
+        if !(det_unit > T::c(64.0) * T::eps()) {
             return Err(Error::NotProperRotation { det: det.to_f64().unwrap_or(f64::NAN) });
         }
         if orthogonality_residual(m) <= orthogonal_tol() {
             return Ok(Self::from_matrix_unchecked(m));
         }
-        // Scale first so that tiny or huge matrices do not under/overflow the iteration.
-        let s = det.cbrt();
-        let mut scaled = *m;
+        // Scale to det 1 first so that tiny or huge matrices do not under/overflow the iteration.
+        let s = det_unit.cbrt();
+        let mut scaled = unit;
         for r in scaled.iter_mut() {
             for v in r.iter_mut() {
                 *v = *v / s;
             }
         }
         let r = polar3(&scaled)?;
-        Ok(Self::from_matrix_unchecked(&r))
+        let q = Self::from_matrix_unchecked(&r);
+        if !q.0.is_finite() {
+            // The Newton iteration over/underflowed: the matrix is too ill-conditioned for
+            // this precision (seen in f32 with condition numbers ~1e36). An error, not NaN.
+            return Err(Error::NotOrthogonal { residual: orthogonality_residual(m).to_f64().unwrap_or(f64::NAN), tol: orthogonal_tol::<T>().to_f64().unwrap_or(0.0) });
+        }
+        Ok(q)
     }
 }

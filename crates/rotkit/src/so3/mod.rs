@@ -134,9 +134,14 @@ impl<T: Real> UnitQuaternion<T> {
 impl<T: Real> Mul for UnitQuaternion<T> {
     type Output = Self;
     /// Composition: `(a * b).rotate(v) == a.rotate(b.rotate(v))`.
+    ///
+    /// The product is renormalized: each Hamilton product moves the norm by a few ulps,
+    /// and in chains such as `r = r * s * r` that error compounds geometrically
+    /// (regression: scipy's `test_multiplication_stability`).
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
-        Self(self.0 * rhs.0)
+        let q = self.0 * rhs.0;
+        Self(q * (T::one() / q.norm()))
     }
 }
 
