@@ -13,6 +13,7 @@ mod marshal;
 mod quat;
 mod so2;
 mod so3;
+mod interp;
 
 use pyo3::prelude::*;
 
@@ -33,8 +34,10 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
+    m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;
     quat::register(m)?;
     so2::register(m)?;
     so3::register(m)?;
+    interp::register(m)?;
     Ok(())
 }

@@ -1,7 +1,10 @@
 //! Borrowing NumPy buffers as slices of fixed-size arrays, and allocating outputs.
 
 use crate::errors::bad_array;
-use numpy::{Element, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadwriteArray2, PyUntypedArrayMethods};
+use numpy::{
+    Element, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray2, PyReadonlyArrayDyn, PyReadwriteArray2,
+    PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 
 /// Inputs at least this long release the GIL while the kernel runs.
@@ -61,9 +64,10 @@ pub fn run<R: Send>(py: Python<'_>, n: usize, f: impl FnOnce() -> R + Send) -> R
     }
 }
 
-/// Whether the array is float32 (else float64 is assumed and checked by `input`).
+/// Whether the array is float32, of any shape (else float64 is assumed and checked
+/// by `input` or [`In::new`]).
 pub fn is_f32(a: &Bound<'_, PyAny>) -> bool {
-    a.cast::<PyArray2<f32>>().is_ok()
+    a.cast::<PyArrayDyn<f32>>().is_ok()
 }
 
 /// The float types the bindings accept.
@@ -74,7 +78,7 @@ impl Float for f64 {}
 /// The first failing index and its error, from a fallible kernel.
 pub type Fail = (usize, rotkit::Error);
 
-/// `(n, I) -> (n, O)` through an infallible kernel.
+/// `(..., I) -> (n, O)` through an infallible kernel.
 pub fn unary<'py, T: Float, const I: usize, const O: usize>(
     py: Python<'py>,
     arg: &str,
@@ -87,21 +91,26 @@ pub fn unary<'py, T: Float, const I: usize, const O: usize>(
     })
 }
 
-/// `(n, I) -> (n, O)` through a kernel that reports its first failing element.
+/// `(..., I) -> (n, O)` through a kernel that reports its first failing element.
+///
+/// The input may have any number of leading dimensions (they are flattened into
+/// `n`); one that is not C-contiguous and aligned is copied once.
 pub fn try_unary<'py, T: Float, const I: usize, const O: usize>(
     py: Python<'py>,
     arg: &str,
     a: &Bound<'py, PyAny>,
     f: impl FnOnce(&[[T; I]], &mut [[T; O]]) -> Result<(), Fail> + Send,
 ) -> PyResult<Bound<'py, PyArray2<T>>> {
-    let a = input::<T>(arg, a, I)?;
-    let x = rows::<T, I>(&a);
-    let n = x.len();
+    let a = In::<T>::new(arg, a, I)?;
+    let n = a.n;
     let out = output::<T>(py, n, O);
-    {
-        let mut w = out.readwrite();
-        let o = rows_mut::<T, O>(&mut w);
-        run(py, n, || f(x, o)).map_err(|e| crate::errors::batch_error(arg, e))?;
+    let o = fresh_rows::<T, O>(&out);
+    if n < DETACH_MIN {
+        f(a.rows::<I>(), o).map_err(|e| crate::errors::batch_error(arg, e))?;
+    } else {
+        let g = a.borrow(arg)?;
+        let x = g.as_slice().expect("contiguity was checked in In::new").as_chunks::<I>().0;
+        py.detach(|| f(x, o)).map_err(|e| crate::errors::batch_error(arg, e))?;
     }
     Ok(out)
 }
@@ -120,22 +129,110 @@ pub fn broadcast_len(names: (&str, &str), na: usize, nb: usize) -> PyResult<usiz
     }
 }
 
-/// `(na, A), (nb, B) -> (n, O)`, broadcasting a length of 1.
+/// `(..., A), (..., B) -> (n, O)`, broadcasting a length of 1 (leading dimensions are
+/// flattened; see [`try_unary`]).
 pub fn binary<'py, T: Float, const A: usize, const B: usize, const O: usize>(
     py: Python<'py>,
     (arg_a, a): (&str, &Bound<'py, PyAny>),
     (arg_b, b): (&str, &Bound<'py, PyAny>),
     f: impl FnOnce(&[[T; A]], &[[T; B]], &mut [[T; O]]) + Send,
 ) -> PyResult<Bound<'py, PyArray2<T>>> {
-    let a = input::<T>(arg_a, a, A)?;
-    let b = input::<T>(arg_b, b, B)?;
-    let (x, y) = (rows::<T, A>(&a), rows::<T, B>(&b));
-    let n = broadcast_len((arg_a, arg_b), x.len(), y.len())?;
+    let a = In::<T>::new(arg_a, a, A)?;
+    let b = In::<T>::new(arg_b, b, B)?;
+    let n = broadcast_len((arg_a, arg_b), a.n, b.n)?;
     let out = output::<T>(py, n, O);
-    {
-        let mut w = out.readwrite();
-        let o = rows_mut::<T, O>(&mut w);
-        run(py, n, || f(x, y, o));
+    let o = fresh_rows::<T, O>(&out);
+    if n < DETACH_MIN {
+        f(a.rows::<A>(), b.rows::<B>(), o);
+    } else {
+        let (ga, gb) = (a.borrow(arg_a)?, b.borrow(arg_b)?);
+        let x = ga.as_slice().expect("contiguity was checked in In::new").as_chunks::<A>().0;
+        let y = gb.as_slice().expect("contiguity was checked in In::new").as_chunks::<B>().0;
+        py.detach(|| f(x, y, o));
     }
     Ok(out)
+}
+
+/// A checked input of the fast helpers: an array of `T` with shape `(..., k)`,
+/// C-contiguous and aligned (a copy of the caller's array when it was not).
+///
+/// Why not `PyReadonlyArray` throughout: rust-numpy's dynamic borrow checking
+/// registers and releases every borrow in a process-wide table, which costs more
+/// than a whole small kernel. Below [`DETACH_MIN`] elements the GIL is held from
+/// the check to the end of the kernel, so no Python code can write the input
+/// meanwhile (the same guarantee NumPy's own ufuncs rely on); above it the GIL is
+/// released and the input is borrowed properly ([`In::borrow`]).
+pub struct In<'py, T: Element> {
+    arr: Bound<'py, PyArrayDyn<T>>,
+    /// Rows of `k`: the product of the leading dimensions.
+    pub n: usize,
+}
+
+impl<'py, T: Element> In<'py, T> {
+    pub fn new(arg: &str, a: &Bound<'py, PyAny>, k: usize) -> PyResult<Self> {
+        let arr = a.cast::<PyArrayDyn<T>>().map_err(|_| {
+            bad_array(arg, &format!("an array of {} with shape (..., {k})", std::any::type_name::<T>()))
+        })?;
+        let shape = arr.shape();
+        if shape.last() != Some(&k) {
+            return Err(bad_array(arg, &format!("an array of shape (..., {k}), got shape {shape:?}")));
+        }
+        let arr = if arr.is_c_contiguous() && arr.is_aligned() {
+            arr.clone()
+        } else {
+            // ndarray.copy() is C-ordered and aligned: the one copy a strided input costs.
+            arr.call_method0("copy")?.cast_into::<PyArrayDyn<T>>().map_err(PyErr::from)?
+        };
+        let n = arr.len() / k;
+        Ok(In { arr, n })
+    }
+
+    /// The rows, unborrowed. Callers hold the GIL until they are done with them
+    /// (see the type's doc), which is why this is private to the small-input path.
+    fn rows<const K: usize>(&self) -> &[[T; K]] {
+        // SAFETY: C-contiguous and aligned (checked in `new`); the GIL is held for the
+        // lifetime of the slice by every caller, so nothing writes the array meanwhile.
+        let s = unsafe { self.arr.as_slice() }.expect("contiguity was checked in In::new");
+        s.as_chunks::<K>().0
+    }
+
+    /// A checked read-only borrow, for use with the GIL released.
+    pub fn borrow(&self, arg: &str) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
+        self.arr.try_readonly().map_err(|_| bad_array(arg, "an array not being written elsewhere"))
+    }
+}
+
+/// The rows of an array that [`output`] has just made. Nothing else can refer to it
+/// yet, so no borrow needs registering.
+fn fresh_rows<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArray2<T>>) -> &'a mut [[T; K]] {
+    // SAFETY: `out` was allocated by this crate a moment ago, C-contiguous and aligned,
+    // and has not been handed to Python: this is the only reference to its data.
+    let s = unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous");
+    s.as_chunks_mut::<K>().0
+}
+
+/// The memory traffic of a kernel that does no arithmetic, for the benchmark's
+/// bandwidth floor: reads `(n, a)` rows and writes `(n, b)` rows through the same
+/// allocation, GIL release and threading as the real kernels
+/// ([`rotkit::batch::copy_floor`]). `(a, b)` is one of the shapes of the
+/// memory-bound ops: (4, 4), (8, 4), (7, 3), (4, 3), (4, 9), (9, 4), (3, 4).
+#[pyfunction]
+pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, src: &Bound<'py, PyAny>, b: usize) -> PyResult<Bound<'py, PyAny>> {
+        let a = src.cast::<PyArray2<T>>().map(|s| s.shape()[1]).unwrap_or(0);
+        macro_rules! shapes {
+            ($(($i:literal, $o:literal)),*) => {
+                match (a, b) {
+                    $(($i, $o) => Ok(unary::<T, $i, $o>(py, "src", src, rotkit::batch::copy_floor)?.into_any()),)*
+                    _ => Err(bad_array("src", &format!("a 2-D array whose (columns, cols_out) is a memory-bound op's; got ({a}, {b})"))),
+                }
+            };
+        }
+        shapes!((4, 4), (8, 4), (7, 3), (4, 3), (4, 9), (9, 4), (3, 4))
+    }
+    if is_f32(src) {
+        imp::<f32>(py, src, cols_out)
+    } else {
+        imp::<f64>(py, src, cols_out)
+    }
 }

@@ -11,14 +11,26 @@
 pub mod quat;
 pub mod so2;
 pub mod so3;
+pub mod interp;
 
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex, OnceLock};
 
-/// Below this many elements a kernel runs on the calling thread: splitting costs
-/// more than it saves (measured by `benchmarks/threads.py`).
-pub const PAR_MIN: usize = 1 << 15;
+/// Below this many elements a kernel always runs on the calling thread.
+///
+/// Above it, the kernel runs its first [`PROBE`] elements on the calling thread,
+/// times them, and splits the rest over the pool only if the rest is estimated to
+/// take at least [`PAR_WORK_NS`]: waking the pool and joining costs a fixed time,
+/// so the right element count differs a hundredfold between a 1 ns conjugate and a
+/// 100 ns Euler conversion. Both constants come from `benchmarks/threads.py`.
+pub const PAR_MIN: usize = 1 << 12;
+/// Elements timed before deciding whether to split (a fraction of [`PAR_MIN`]).
+pub const PROBE: usize = 256;
+/// Estimated remaining work, in nanoseconds, above which splitting pays on this
+/// machine (measured: the 1- and 2-thread curves of `benchmarks/threads.py` cross
+/// at a few tens of microseconds of work).
+pub const PAR_WORK_NS: u128 = 40_000;
 const CHUNK: usize = 1 << 12;
 
 static POOL: OnceLock<Mutex<Option<(usize, Arc<rayon::ThreadPool>)>>> = OnceLock::new();
@@ -68,25 +80,34 @@ fn pool() -> Arc<rayon::ThreadPool> {
     p
 }
 
-fn parallel(n: usize) -> bool {
-    n >= PAR_MIN && num_threads() > 1
+/// Runs the head of a batch on the calling thread and decides about the rest.
+///
+/// `head(p)` must process elements `..p`. Returns `(p, split)`: how many elements
+/// were done, and whether the remaining `n - p` are worth splitting over the pool.
+fn probe(n: usize, head: impl FnOnce(usize)) -> (usize, bool) {
+    if n < PAR_MIN || num_threads() < 2 {
+        return (0, false);
+    }
+    let t = std::time::Instant::now();
+    head(PROBE);
+    let ns = t.elapsed().as_nanos();
+    (PROBE, ns * ((n - PROBE) as u128) >= PAR_WORK_NS * PROBE as u128)
 }
 
 /// `out[i] = f(inp[i])`.
 pub fn map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync) {
     assert_eq!(inp.len(), out.len(), "map: input and output lengths differ");
-    if parallel(inp.len()) {
-        pool().install(|| {
-            out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| {
-                for (o, i) in o.iter_mut().zip(i) {
-                    *o = f(i);
-                }
-            })
-        });
-    } else {
-        for (o, i) in out.iter_mut().zip(inp) {
+    let serial = |o: &mut [O], i: &[I]| {
+        for (o, i) in o.iter_mut().zip(i) {
             *o = f(i);
         }
+    };
+    let (p, split) = probe(inp.len(), |p| serial(&mut out[..p], &inp[..p]));
+    let (out, inp) = (&mut out[p..], &inp[p..]);
+    if split {
+        pool().install(|| out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| serial(o, i)));
+    } else {
+        serial(out, inp);
     }
 }
 
@@ -104,12 +125,16 @@ pub fn try_map<I: Sync, O: Send>(
         }
         Ok(())
     };
-    if parallel(inp.len()) {
+    let mut head = Ok(());
+    let (p, split) = probe(inp.len(), |p| head = run(0, &mut out[..p], &inp[..p]));
+    head?;
+    let (out, inp) = (&mut out[p..], &inp[p..]);
+    if split {
         let errs: Vec<(usize, Error)> = pool().install(|| {
             out.par_chunks_mut(CHUNK)
                 .zip(inp.par_chunks(CHUNK))
                 .enumerate()
-                .filter_map(|(c, (o, i))| run(c * CHUNK, o, i).err())
+                .filter_map(|(c, (o, i))| run(p + c * CHUNK, o, i).err())
                 .collect()
         });
         match errs.into_iter().min_by_key(|(i, _)| *i) {
@@ -117,7 +142,7 @@ pub fn try_map<I: Sync, O: Send>(
             None => Ok(()),
         }
     } else {
-        run(0, out, inp)
+        run(p, out, inp)
     }
 }
 
@@ -133,20 +158,22 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
     );
     match (a.len() == n, b.len() == n) {
         (true, true) => {
-            if parallel(n) {
-                pool().install(|| {
-                    out.par_chunks_mut(CHUNK).zip(a.par_chunks(CHUNK)).zip(b.par_chunks(CHUNK)).for_each(
-                        |((o, a), b)| {
-                            for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-                                *o = f(a, b);
-                            }
-                        },
-                    )
-                });
-            } else {
-                for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+            let serial = |o: &mut [O], a: &[A], b: &[B]| {
+                for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
                     *o = f(a, b);
                 }
+            };
+            let (p, split) = probe(n, |p| serial(&mut out[..p], &a[..p], &b[..p]));
+            let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
+            if split {
+                pool().install(|| {
+                    out.par_chunks_mut(CHUNK)
+                        .zip(a.par_chunks(CHUNK))
+                        .zip(b.par_chunks(CHUNK))
+                        .for_each(|((o, a), b)| serial(o, a, b))
+                });
+            } else {
+                serial(out, a, b);
             }
         }
         (true, false) => map(a, out, |a| f(a, &b[0])),
@@ -157,6 +184,14 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
             }
         }
     }
+}
+
+/// The bandwidth floor of the benchmarks: reads each input row and writes an
+/// output row holding its values repeated, with no arithmetic, through [`map`]
+/// (so the same threading and splitting as every kernel). An op that reads `A`
+/// and writes `B` numbers per element is compared with `copy_floor::<_, A, B>`.
+pub fn copy_floor<T: Copy + Send + Sync, const A: usize, const B: usize>(inp: &[[T; A]], out: &mut [[T; B]]) {
+    map(inp, out, |r| core::array::from_fn(|j| r[j % A]));
 }
 
 /// Runs `f` on the kernel thread pool (for callers that parallelize by hand).
