@@ -11,13 +11,16 @@ import numbers
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import as_real, broadcast_pair, common_dtype, flat, last_dim
+from ._arrays import as_real, broadcast_pair, common_dtype, last_dim
 
 __all__ = ["Quaternion"]
 
 
+_new = object.__new__
+
+
 def _wrap(arr: np.ndarray) -> "Quaternion":
-    q = object.__new__(Quaternion)
+    q = _new(Quaternion)
     q._q = arr
     return q
 
@@ -136,7 +139,8 @@ class Quaternion:
 
     # ------------------------------------------------------------------ helpers
     def _unary(self, fn, k_out=4) -> np.ndarray:
-        out = fn(flat(self._q, 4))
+        # _rk flattens the leading dimensions itself (and copies a strided array once).
+        out = fn(self._q)
         return out.reshape(self.shape + ((k_out,) if k_out != 1 else ()))
 
     def _coerce(self, other):
@@ -169,6 +173,18 @@ class Quaternion:
 
     # ------------------------------------------------------------------ operators
     def __mul__(self, other):
+        if type(other) is Quaternion:
+            a, b = self._q, other._q
+            # Fast paths: equal shapes and dtypes need no broadcasting or casting, and
+            # _rk takes (..., 4) arrays as they are (copying only strided ones).
+            # Row 0 of the (1, 4) result is cheaper than a reshape for one quaternion.
+            if a.dtype is b.dtype:
+                if a.ndim == 1 and b.ndim == 1:
+                    q = _new(Quaternion)
+                    q._q = _rk.quat_mul(a, b)[0]
+                    return q
+                if a.shape == b.shape:
+                    return _wrap(_rk.quat_mul(a, b).reshape(a.shape))
         if isinstance(other, Quaternion):
             a, b, shape = self._pair(other)
             return _wrap(_rk.quat_mul(a, b).reshape(shape + (4,)))
@@ -261,7 +277,10 @@ class Quaternion:
     # ------------------------------------------------------------------ algebra
     def conj(self) -> "Quaternion":
         """The conjugate ``w − x i − y j − z k``."""
-        return _wrap(self._unary(_rk.quat_conj))
+        a = self._q
+        q = _new(Quaternion)
+        q._q = _rk.quat_conj(a)[0] if a.ndim == 1 else _rk.quat_conj(a).reshape(a.shape)
+        return q
 
     conjugate = conj
 
