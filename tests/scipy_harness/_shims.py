@@ -1,5 +1,6 @@
 """What scipy's Rotation test module imports, as the harness substitutes it (see loader.py)."""
 
+import builtins
 import itertools
 
 from rotkit import Rotation
@@ -11,6 +12,15 @@ except ImportError:  # rotkit.Slerp is written in python/rotkit/_interp.py
     class Slerp:
         def __init__(self, *args, **kwargs):
             raise NotImplementedError("rotkit.Slerp is not available yet")
+
+
+try:
+    from rotkit import RotationSpline
+except ImportError:  # rotkit.RotationSpline is written in python/rotkit/_interp.py
+
+    class RotationSpline:
+        def __init__(self, *args, **kwargs):
+            raise NotImplementedError("rotkit.RotationSpline is not available yet")
 
 
 def make_xp_test_case(*funcs, capabilities_table=None):
@@ -29,4 +39,9 @@ def permutations(iterable, r=None):
     return list(itertools.permutations(iterable, r))
 
 
-__all__ = ["Rotation", "Slerp", "make_xp_test_case", "make_xp_pytest_marks", "permutations"]
+def zip(*iterables):
+    """As a list, for the same reason as `permutations`."""
+    return list(builtins.zip(*iterables))
+
+
+__all__ = ["Rotation", "RotationSpline", "Slerp", "make_xp_test_case", "make_xp_pytest_marks", "permutations", "zip"]

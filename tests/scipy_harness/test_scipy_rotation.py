@@ -1,4 +1,4 @@
-"""scipy's own ``Rotation`` test suite, run against ``rotkit.Rotation``.
+"""scipy's test_rotation.py, run against ``rotkit.Rotation``.
 
 See ``loader.py`` for what is rewritten and ``tests/scipy_excluded.txt`` for the
 tests left out (scipy internals only), each with its reason.
@@ -12,4 +12,4 @@ sys.path.insert(0, str(pathlib.Path(__file__).parent))
 
 from loader import load_into  # noqa: E402
 
-load_into(globals())
+load_into(globals(), "test_rotation.py")
