@@ -478,7 +478,8 @@ def cmd_plot(args):
         items = _parse.read_items(args.values)
         src = _check_kind(args.src)
         R = rk.Rotation.concatenate([_rotation_from(src, s, args) for s in items])
-        ax = rplot.frames(R, labels=items if len(items) <= 6 else None)
+        spread = np.arange(len(items))[:, None] * np.array([2.5, 0.0, 0.0]) if args.spread else None
+        ax = rplot.frames(R, origins=spread, labels=items if len(items) <= 6 else None)
     elif what == "path":
         if len(args.values) != 2:
             raise ParseError(f"expected two rotations (the ends of the path), got {len(args.values)}")
@@ -545,6 +546,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = _sub(subs, "mul", "Hamilton product of two or more quaternions, left to right", "rotkit mul 1,2,3,4 0,5,6,0   # -28 - 19i + 26j - 3k", cmd_mul)
     p.add_argument("quats", nargs="*", metavar="Q", help="the factors; one of them may be '-' to multiply a batch read from stdin")
+    p.set_defaults(_values="quats")
     _common(p, degrees=False)
 
     for name, help_, ex, fn in (
@@ -556,10 +558,12 @@ def build_parser() -> argparse.ArgumentParser:
     ):
         p = _sub(subs, name, help_, ex, fn)
         p.add_argument("quats", nargs="*", metavar="Q", help=q_help)
+        p.set_defaults(_values="quats")
         _common(p, degrees=False)
 
     p = _sub(subs, "matrix", "the 4x4 matrix of multiplication by q: left L(q) p = q p, right R(q) p = p q", "rotkit matrix 3,-7,2,-2   # the notes' section 8 matrix", cmd_matrix)
     p.add_argument("quats", nargs="*", metavar="Q", help=q_help)
+    p.set_defaults(_values="quats")
     p.add_argument("--side", choices=("left", "right"), default="left", help="left (default): L(q) @ p == q*p; right: R(q) @ p == p*q")
     _common(p, degrees=False)
 
@@ -574,6 +578,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--from", dest="src", required=True, metavar="KIND", help=_KINDS)
     p.add_argument("--to", dest="dst", required=True, metavar="KIND", help=_KINDS)
     p.add_argument("values", nargs="*", metavar="VALUE", help="the rotations; '-' or none: stdin, one per line")
+    p.set_defaults(_values="values")
     _common(p)
 
     p = _sub(
@@ -584,6 +589,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd_rotate,
     )
     p.add_argument("vectors", nargs="*", metavar="V", help="vectors x,y,z or -2i+7j+2k; '-' or none: stdin")
+    p.set_defaults(_values="vectors")
     p.add_argument("--quat", metavar="Q", help="the rotation as a quaternion (normalized)")
     p.add_argument("--matrix", metavar="M", help="the rotation as 9 numbers, row by row")
     p.add_argument("--rotvec", metavar="V", help="the rotation as a rotation vector")
@@ -603,6 +609,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd_rotate2d,
     )
     p.add_argument("points", nargs="*", metavar="P", help="points x,y or complex a+bi; '-' or none: stdin")
+    p.set_defaults(_values="points")
     p.add_argument("--angle", metavar="A", help="the angle (counter-clockwise)")
     p.add_argument("--complex", metavar="Z", help="a complex number; the rotation is z/|z|")
     _common(p, order=False)
@@ -624,6 +631,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd_compose,
     )
     p.add_argument("chain", nargs="*", metavar="LINK")
+    p.set_defaults(_values="chain")
     p.add_argument("--to", dest="dst", default="quat", metavar="KIND", help=f"output kind ({_KINDS}); default quat")
     _common(p)
 
@@ -643,12 +651,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("what", choices=("frames", "path", "complex", "gimbal"))
     p.add_argument("values", nargs="*", metavar="VALUE", help="frames: rotations; path: two rotations; complex: the point z")
+    p.set_defaults(_values="values")
     p.add_argument("--from", dest="src", default="quat", metavar="KIND", help=f"kind of the rotations ({_KINDS}); default quat")
     p.add_argument("-o", "--output", metavar="FILE", help="save to FILE (png, svg, pdf) instead of showing a window")
     p.add_argument("--n", type=int, default=9, help="path: number of frames along the path (default 9)")
     p.add_argument("--turns", type=int, default=4, help="complex: how many times to multiply by i (default 4)")
     p.add_argument("--angle", metavar="A", help="complex: also turn z by this angle")
     p.add_argument("--seq", default="ZYX", help="gimbal: the Euler sequence (default ZYX)")
+    p.add_argument("--spread", action="store_true", help="frames: place the frames side by side instead of at the origin")
     p.add_argument("--dpi", type=int, default=120)
     _common(p)
     return top
@@ -658,7 +668,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         parser = build_parser()
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        # argparse fills a list positional only once, so in `plot frames --from quat Q1 Q2`
+        # Q1 and Q2 come back as extras: give them to the command's list of values.
+        dest = getattr(args, "_values", None)
+        bad = [e for e in extra if e.startswith("-") and not _parse.looks_like_data(e)]
+        if extra and (dest is None or bad):
+            parser.error(f"unrecognized arguments: {' '.join(bad or extra)}")
+        if extra:
+            setattr(args, dest, list(getattr(args, dest) or []) + extra)
         if not hasattr(args, "func"):
             parser.print_help()
             return 2
