@@ -173,7 +173,9 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     let mid = two * c.hypot(d).atan2(a.hypot(b));
     let half_sum = b.atan2(a);
     let half_diff = d.atan2(c);
-    let tol = T::c(GIMBAL_LOCK_TOL);
+    // Never below the `exact` threshold: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a
+    // rotation whose third angle is zeroed must also be reported as locked.
+    let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * T::eps());
     let near0 = mid.abs() <= tol;
     let near_pi = (mid - pi).abs() <= tol;
     let locked = near0 || near_pi;
@@ -235,7 +237,8 @@ pub fn davenport_axes<T: Real>(axes: &[[T; 3]; 3]) -> Result<[[T; 3]; 3]> {
             *v = *v / n;
         }
     }
-    let tol = T::c(1e-7);
+    // scipy's 1e-7, but at least a few ulps: f32 axes orthogonal to rounding have dots ~1e-7.
+    let tol = T::c(1e-7).max(T::c(16.0) * T::eps());
     if dot3(out[0], out[1]).abs() >= tol || dot3(out[1], out[2]).abs() >= tol {
         return Err(Error::Invalid("Consecutive axes must be orthogonal.".into()));
     }
