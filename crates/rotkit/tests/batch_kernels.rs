@@ -1,0 +1,201 @@
+//! The batch kernels are loops over the per-element formulas (DESIGN: "each formula is
+//! written once, per element"). So each kernel must equal, bit for bit, the element
+//! formula applied one at a time, on both sides of the parallel threshold, with
+//! length-1 operands broadcast, and a failing element reported by its index.
+
+mod common;
+
+use common::*;
+use rotkit::batch::{self, PAR_MIN};
+use rotkit::{EulerSeq, Quaternion, Real, UnitQuaternion};
+
+/// Fixed-seed inputs: splitmix64, so the test is the same on every run.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// Big enough that the kernels split over threads (above `PAR_MIN`, and past the
+/// timed probe's work threshold even for a 1 ns kernel), and not a multiple of a chunk.
+const BIG: usize = if PAR_MIN > (1 << 16) { PAR_MIN } else { 1 << 16 } + 4099;
+
+/// One element, a serial batch, and a parallel one.
+const SIZES: [usize; 3] = [1, 257, BIG];
+
+macro_rules! batch_laws {
+    ($T:ident) => {
+        use super::*;
+        type T = $T;
+
+        fn quats(n: usize, seed: u64) -> Vec<[T; 4]> {
+            let mut r = Rng(seed);
+            (0..n).map(|_| [r.next(), r.next(), r.next(), r.next()].map(T::c)).collect()
+        }
+
+        /// Unit quaternions, `[x, y, z, w]`.
+        fn rotations(n: usize, seed: u64) -> Vec<[T; 4]> {
+            quats(n, seed).into_iter().map(|a| UnitQuaternion::try_new(Quaternion::from_xyzw(a)).unwrap().quaternion().to_xyzw()).collect()
+        }
+
+        fn vectors(n: usize, seed: u64) -> Vec<[T; 3]> {
+            let mut r = Rng(seed);
+            (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(4.0 * x))).collect()
+        }
+
+        fn rot(a: &[T; 4]) -> UnitQuaternion<T> {
+            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+        }
+
+        #[test]
+        fn quaternion_product_kernel_is_the_hamilton_product_per_element() {
+            for n in SIZES {
+                let (a, b) = (quats(n, 1), quats(n, 2));
+                let mut out = vec![[T::zero(); 4]; n];
+                batch::quat::mul_wxyz(&a, &b, &mut out);
+                for i in 0..n {
+                    assert_eq!(out[i], (Quaternion::from_wxyz(a[i]) * Quaternion::from_wxyz(b[i])).to_wxyz(), "n = {n}, i = {i}");
+                }
+                // Broadcasting either side from length 1.
+                batch::quat::mul_wxyz(&a[..1], &b, &mut out);
+                assert!((0..n).all(|i| out[i] == (Quaternion::from_wxyz(a[0]) * Quaternion::from_wxyz(b[i])).to_wxyz()));
+                batch::quat::mul_wxyz(&a, &b[..1], &mut out);
+                assert!((0..n).all(|i| out[i] == (Quaternion::from_wxyz(a[i]) * Quaternion::from_wxyz(b[0])).to_wxyz()));
+            }
+        }
+
+        #[test]
+        fn compose_and_apply_kernels_are_the_element_formulas() {
+            for n in SIZES {
+                let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5));
+                let mut q = vec![[T::zero(); 4]; n];
+                batch::so3::compose(&a, &b, &mut q);
+                assert!((0..n).all(|i| q[i] == (rot(&a[i]) * rot(&b[i])).quaternion().to_xyzw()), "compose, n = {n}");
+                let mut w = vec![[T::zero(); 3]; n];
+                batch::so3::apply(&a, &v, false, &mut w);
+                assert!((0..n).all(|i| w[i] == rot(&a[i]).rotate(v[i])), "apply, n = {n}");
+                batch::so3::apply(&a, &v, true, &mut w);
+                assert!((0..n).all(|i| w[i] == rot(&a[i]).inverse_rotate(v[i])), "apply inverse, n = {n}");
+                batch::so3::apply(&a[..1], &v, false, &mut w);
+                assert!((0..n).all(|i| w[i] == rot(&a[0]).rotate(v[i])), "apply broadcast, n = {n}");
+            }
+        }
+
+        #[test]
+        fn conversion_kernels_are_the_element_formulas() {
+            for n in SIZES {
+                let a = rotations(n, 6);
+                let mut m = vec![[T::zero(); 9]; n];
+                batch::so3::to_matrix(&a, &mut m);
+                for i in 0..n {
+                    let e = rot(&a[i]).to_matrix();
+                    assert_eq!(m[i], [e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], e[2][0], e[2][1], e[2][2]]);
+                }
+                let mut back = vec![[T::zero(); 4]; n];
+                batch::so3::from_matrix(&m, &mut back).unwrap();
+                for i in 0..n {
+                    let e = UnitQuaternion::try_from_matrix(&[[m[i][0], m[i][1], m[i][2]], [m[i][3], m[i][4], m[i][5]], [m[i][6], m[i][7], m[i][8]]]).unwrap();
+                    assert_eq!(back[i], e.quaternion().to_xyzw());
+                    assert!(rot_dist(rot(&back[i]), rot(&a[i])) <= 8.0 * eps::<T>());
+                }
+                let mut v = vec![[T::zero(); 3]; n];
+                batch::so3::to_rotvec(&a, &mut v);
+                assert!((0..n).all(|i| v[i] == rot(&a[i]).to_rotvec()));
+                batch::so3::from_rotvec(&v, &mut back);
+                assert!((0..n).all(|i| back[i] == UnitQuaternion::from_rotvec(v[i]).quaternion().to_xyzw()));
+                let raw = quats(n, 7);
+                batch::so3::from_quat(&raw, false, &mut back).unwrap();
+                assert!((0..n).all(|i| back[i] == UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().quaternion().to_xyzw()));
+            }
+        }
+
+        #[test]
+        fn euler_kernels_are_the_element_formulas_for_every_convention() {
+            let n = BIG;
+            let a = rotations(n, 8);
+            for seq in SEQUENCES {
+                let s = EulerSeq::parse(seq).unwrap();
+                let mut ang = vec![[T::zero(); 3]; n];
+                batch::so3::to_euler(&s, &a, &mut ang).unwrap();
+                assert!((0..n).all(|i| ang[i] == s.from_rotation(rot(&a[i])).unwrap().0), "{seq}");
+                let flat: Vec<T> = ang.iter().flatten().copied().collect();
+                let mut q = vec![[T::zero(); 4]; n];
+                batch::so3::from_euler(&s, &flat, &mut q);
+                assert!((0..n).all(|i| q[i] == s.to_rotation(&ang[i]).quaternion().to_xyzw()), "{seq}");
+            }
+        }
+
+        #[test]
+        fn to_euler_kernel_reports_gimbal_lock_when_any_element_is_locked() {
+            let s = EulerSeq::parse("ZYX").unwrap();
+            let mut a = rotations(BIG, 9);
+            let mut ang = vec![[T::zero(); 3]; a.len()];
+            // Random rotations are not locked ...
+            assert!(!batch::so3::to_euler(&s, &a, &mut ang).unwrap());
+            // ... until one has pitch exactly π/2, far into the parallel range.
+            let last = a.len() - 3;
+            a[last] = s.to_rotation(&[T::c(0.2), T::c(std::f64::consts::FRAC_PI_2), T::c(0.1)]).quaternion().to_xyzw();
+            assert!(batch::so3::to_euler(&s, &a, &mut ang).unwrap());
+            assert_eq!(ang[last][2], T::zero());
+        }
+
+        #[test]
+        fn slerp_kernel_is_the_element_formula_with_broadcasting() {
+            for n in SIZES {
+                let (a, b) = (rotations(n, 10), rotations(n, 11));
+                let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
+                let mut out = vec![[T::zero(); 4]; n];
+                batch::so3::slerp(&a, &b, &t, &mut out);
+                assert!((0..n).all(|i| out[i] == rot(&a[i]).slerp(rot(&b[i]), t[i]).quaternion().to_xyzw()), "n = {n}");
+                batch::so3::slerp(&a[..1], &b, &t[..1], &mut out);
+                assert!((0..n).all(|i| out[i] == rot(&a[0]).slerp(rot(&b[i]), t[0]).quaternion().to_xyzw()), "n = {n}");
+                batch::so3::slerp(&a[..1], &b[..1], &t, &mut out);
+                assert!((0..n).all(|i| out[i] == rot(&a[0]).slerp(rot(&b[0]), t[i]).quaternion().to_xyzw()), "n = {n}");
+            }
+        }
+
+        #[test]
+        fn failing_kernels_report_the_first_bad_index() {
+            for n in SIZES {
+                let mut raw = quats(n, 12);
+                let bad = [n - 1, n / 2, n / 3];
+                for &i in &bad {
+                    raw[i] = [T::zero(); 4];
+                }
+                let mut out = vec![[T::zero(); 4]; n];
+                let (idx, err) = batch::so3::from_quat(&raw, true, &mut out).unwrap_err();
+                assert_eq!(idx, n / 3, "n = {n}");
+                assert!(matches!(err, rotkit::Error::ZeroNorm { .. }));
+                // A NaN early on, where a serial head may run, wins over the later zeros.
+                let early = (n / 3).min(100);
+                raw[early][1] = T::nan();
+                let (idx, err) = batch::so3::from_quat(&raw, true, &mut out).unwrap_err();
+                assert_eq!(idx, early, "n = {n}");
+                assert!(matches!(err, rotkit::Error::NonFinite { .. }));
+                // A reflection among matrices, in the parallel range.
+                let rots = rotations(n, 13);
+                let mut m = vec![[T::zero(); 9]; n];
+                batch::so3::to_matrix(&rots, &mut m);
+                let j = n - 1;
+                m[j] = m[j].map(|x| -x);
+                let (idx, err) = batch::so3::from_matrix(&m, &mut out).unwrap_err();
+                assert_eq!(idx, j);
+                assert!(matches!(err, rotkit::Error::NotProperRotation { .. }));
+            }
+        }
+    };
+}
+
+mod with_f32 {
+    batch_laws!(f32);
+}
+
+mod with_f64 {
+    batch_laws!(f64);
+}
