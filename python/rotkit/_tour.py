@@ -90,7 +90,10 @@ class _Tour:
                 .replace("θ", "theta").replace("φ", "phi").replace("ψ", "psi").replace("≠", "!=")
                 .replace("²", "^2").replace("×", "x").replace("→", "->").replace("✓", "ok").replace("✗", "FAIL")
                 .replace("─", "-").replace("…", "...").replace("ᵀ", "^T").replace("′", "'").replace("″", "''")
+                .replace("§", "S").replace("₁", "1").replace("₂", "2").replace("₃", "3").replace("ⁿ", "^n")
+                .replace("Σ", "sum").replace("√½", "sqrt(1/2)")
             )
+            text = text.encode("ascii", "replace").decode("ascii")
         print(text, file=self.s)
 
     def section(self, num: str, title: str) -> None:
