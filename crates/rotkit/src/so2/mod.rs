@@ -4,6 +4,7 @@
 //! complex product `e^{iθ}(a + bi)`, the same numbers as the matrix
 //! `[[cos θ, −sin θ], [sin θ, cos θ]] · [a, b]`.
 
+pub mod stats;
 use crate::{Error, Real, Result};
 use num_complex::Complex;
 

@@ -14,6 +14,7 @@
 mod interp;
 mod matrix;
 mod rotvec;
+pub mod align; pub mod mean; pub mod spline; // issue 4: averaging, alignment, keyframe interpolation
 
 pub use matrix::{det3, polar3};
 

@@ -1,0 +1,291 @@
+//! Bindings of `rotkit::batch::interp`: means, reduction, alignment and keyframe
+//! interpolation. Rotations are `[x, y, z, w]` rows, 2D rotations `[cos, sin]` rows;
+//! times, weights and query times arrive as `(n, 1)` columns of the rotations' dtype.
+
+use crate::errors::{batch_error, value_error};
+use crate::marshal::{input, is_f32, output, rows, rows_mut, run, Float};
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use rotkit::batch::interp as k;
+
+macro_rules! dispatch {
+    ($probe:expr, $imp:ident($($a:expr),*)) => {
+        if is_f32($probe) { $imp::<f32>($($a),*) } else { $imp::<f64>($($a),*) }
+    };
+}
+
+type Out<'py> = PyResult<Bound<'py, PyAny>>;
+
+fn column<'py, T: Float>(arg: &str, a: &Bound<'py, PyAny>) -> PyResult<numpy::PyReadonlyArray2<'py, T>> {
+    input::<T>(arg, a, 1)
+}
+
+fn err_at(arg: &str, groups: usize) -> impl Fn((usize, rotkit::Error)) -> PyErr + '_ {
+    move |(i, e)| if groups == 1 { value_error(arg, None, e) } else { batch_error(arg, (i, e)) }
+}
+
+/// Chordal means of `groups` equal consecutive groups of `(n, 4)` rotations.
+#[pyfunction]
+#[pyo3(signature = (q, weights, groups))]
+fn so3_mean<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>, groups: usize) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>, g: usize) -> Out<'py> {
+        let qa = input::<T>("rotations", q, 4)?;
+        let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
+        let x = rows::<T, 4>(&qa);
+        let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+        let out = output::<T>(py, g, 4);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut o);
+            run(py, x.len(), || k::mean_xyzw(x, ws, o)).map_err(err_at("rotations", g))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, q, weights, groups))
+}
+
+/// Reduces `(n, 4)` rotations by the groups `left`/`right` (None: identity). Returns
+/// the reduced rotations and the `int64` indices into `left` and `right`.
+#[pyfunction]
+#[pyo3(signature = (p, left, right))]
+fn so3_reduce<'py>(
+    py: Python<'py>,
+    p: &Bound<'py, PyAny>,
+    left: Option<&Bound<'py, PyAny>>,
+    right: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        p: &Bound<'py, PyAny>,
+        l: Option<&Bound<'py, PyAny>>,
+        r: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
+        let pa = input::<T>("rotations", p, 4)?;
+        let la = l.map(|l| input::<T>("left", l, 4)).transpose()?;
+        let ra = r.map(|r| input::<T>("right", r, 4)).transpose()?;
+        let x = rows::<T, 4>(&pa);
+        let ls: &[[T; 4]] = la.as_ref().map_or(&[], |a| rows::<T, 4>(a));
+        let rs: &[[T; 4]] = ra.as_ref().map_or(&[], |a| rows::<T, 4>(a));
+        let n = x.len();
+        let out = output::<T>(py, n, 4);
+        let (mut li, mut ri) = (vec![0usize; n], vec![0usize; n]);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut o);
+            run(py, n * ls.len().max(1) * rs.len().max(1), || k::reduce_xyzw(x, ls, rs, o, &mut li, &mut ri));
+        }
+        let cast = |v: Vec<usize>| PyArray1::from_vec(py, v.into_iter().map(|i| i as i64).collect());
+        Ok((out.into_any(), cast(li), cast(ri)))
+    }
+    dispatch!(p, imp(py, p, left, right))
+}
+
+/// Wahba alignment of `(n, 3)` vectors `b` onto `a`: `((1, 4) rotation, rssd, (3, 3) sensitivity or None)`.
+#[pyfunction]
+#[pyo3(signature = (a, b, weights, sensitivity))]
+fn so3_align_vectors<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    weights: Option<&Bound<'py, PyAny>>,
+    sensitivity: bool,
+) -> PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>)> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+        w: Option<&Bound<'py, PyAny>>,
+        sens: bool,
+    ) -> PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>)> {
+        let aa = input::<T>("a", a, 3)?;
+        let ba = input::<T>("b", b, 3)?;
+        let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
+        let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+        let (x, y) = (rows::<T, 3>(&aa), rows::<T, 3>(&ba));
+        let (q, rssd, s) = run(py, x.len(), || k::align_xyzw(x, y, ws, sens)).map_err(|e| value_error("align_vectors", None, e))?;
+        let qo = output::<T>(py, 1, 4);
+        rows_mut::<T, 4>(&mut qo.readwrite())[0] = q;
+        let so = s.map(|s| {
+            let m = output::<T>(py, 3, 3);
+            m.readwrite().as_slice_mut().expect("fresh array is contiguous").copy_from_slice(&s);
+            m.into_any()
+        });
+        Ok((qo.into_any(), rssd.to_f64().unwrap_or(f64::NAN), so))
+    }
+    dispatch!(a, imp(py, a, b, weights, sensitivity))
+}
+
+/// Checks `(n, 1)` keyframe times against `(n, 4)` keyframes and returns the
+/// `(n − 1, 3)` segment rotation vectors of piecewise slerp.
+#[pyfunction]
+fn so3_slerp_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, qa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?);
+        let (t, x) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa));
+        let out = output::<T>(py, x.len().saturating_sub(1), 3);
+        k::slerp_keys_xyzw(t, x, rows_mut::<T, 3>(&mut out.readwrite())).map_err(|e| value_error("times", None, e))?;
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q))
+}
+
+/// Piecewise slerp of checked keyframes at `(m, 1)` query times.
+#[pyfunction]
+fn so3_slerp_eval<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, rotvecs: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, rv: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, qa, ra, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("rotvecs", rv, 3)?, column::<T>("times", t)?);
+        let (kt, x, r, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 3>(&ra), rows::<T, 1>(&sa).as_flattened());
+        check_keys(kt.len(), x.len(), r.len() + 1)?;
+        let out = output::<T>(py, s.len(), 4);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut o);
+            run(py, s.len(), || k::slerp_eval_xyzw(kt, x, r, s, o)).map_err(|e| batch_error("times", e))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q, rotvecs, t))
+}
+
+fn check_keys(n_times: usize, n_rot: usize, n_aux: usize) -> PyResult<()> {
+    if n_times != n_rot || n_aux != n_rot || n_rot < 2 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "keyframes do not match: {n_times} times, {n_rot} rotations, {n_aux} rows of precomputed data"
+        )));
+    }
+    Ok(())
+}
+
+/// Checks keyframe times and returns squad's `(n, 4)` control points.
+#[pyfunction]
+fn so3_squad_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, qa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?);
+        let (t, x) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa));
+        let out = output::<T>(py, x.len(), 4);
+        k::squad_keys_xyzw(t, x, rows_mut::<T, 4>(&mut out.readwrite())).map_err(|e| value_error("times", None, e))?;
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q))
+}
+
+/// Squad through checked keyframes at `(m, 1)` query times.
+#[pyfunction]
+fn so3_squad_eval<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, s: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, s: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, qa, ca, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("controls", s, 4)?, column::<T>("times", t)?);
+        let (kt, x, c, u) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 4>(&ca), rows::<T, 1>(&sa).as_flattened());
+        check_keys(kt.len(), x.len(), c.len())?;
+        let out = output::<T>(py, u.len(), 4);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 4>(&mut o);
+            run(py, u.len(), || k::squad_eval_xyzw(kt, x, c, u, o)).map_err(|e| batch_error("t", e))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q, s, t))
+}
+
+/// Checks keyframe times and returns the rotation spline's `(n − 1, 9)` cubic pieces.
+#[pyfunction]
+fn so3_spline_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, qa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?);
+        let (t, x) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa));
+        let out = output::<T>(py, x.len().saturating_sub(1), 9);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 9>(&mut o);
+            run(py, x.len(), || k::spline_keys_xyzw(t, x, o)).map_err(|e| value_error("times", None, e))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q))
+}
+
+/// The rotation spline at `(m, 1)` query times: `(m, 4)` rotations for `order = 0`,
+/// `(m, 3)` angular rates or accelerations for `order = 1, 2`.
+#[pyfunction]
+fn so3_spline_eval<'py>(
+    py: Python<'py>,
+    times: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    coeffs: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+    order: u8,
+) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, c: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, order: u8) -> Out<'py> {
+        let (ta, qa, ca, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("coeffs", c, 9)?, column::<T>("times", t)?);
+        let (kt, x, cs, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 9>(&ca), rows::<T, 1>(&sa).as_flattened());
+        check_keys(kt.len(), x.len(), cs.len() + 1)?;
+        if order == 0 {
+            let out = output::<T>(py, s.len(), 4);
+            {
+                let mut o = out.readwrite();
+                let o = rows_mut::<T, 4>(&mut o);
+                run(py, s.len(), || k::spline_rotation_xyzw(kt, x, cs, s, o)).map_err(|e| batch_error("times", e))?;
+            }
+            return Ok(out.into_any());
+        }
+        let out = output::<T>(py, s.len(), 3);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 3>(&mut o);
+            run(py, s.len(), || k::spline_derivative(kt, cs, order, s, o)).map_err(|e| batch_error("times", e))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(q, imp(py, times, q, coeffs, t, order))
+}
+
+/// Circular means of `groups` equal consecutive groups of `(n, 2)` 2D rotations.
+#[pyfunction]
+#[pyo3(signature = (z, weights, groups))]
+fn so2_mean<'py>(py: Python<'py>, z: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>, groups: usize) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, z: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>, g: usize) -> Out<'py> {
+        let za = input::<T>("rotations", z, 2)?;
+        let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
+        let x = rows::<T, 2>(&za);
+        let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+        let out = output::<T>(py, g, 2);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 2>(&mut o);
+            run(py, x.len(), || k::mean_so2(x, ws, o)).map_err(err_at("rotations", g))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(z, imp(py, z, weights, groups))
+}
+
+/// Least-squares 2D alignment of `(n, 2)` vectors `b` onto `a`: `((1, 2) rotation, rssd)`.
+#[pyfunction]
+#[pyo3(signature = (a, b, weights))]
+fn so2_align_vectors<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>) -> PyResult<(Bound<'py, PyAny>, f64)> {
+    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>) -> PyResult<(Bound<'py, PyAny>, f64)> {
+        let (aa, ba) = (input::<T>("a", a, 2)?, input::<T>("b", b, 2)?);
+        let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
+        let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+        let (z, rssd) = k::align_so2(rows::<T, 2>(&aa), rows::<T, 2>(&ba), ws).map_err(|e| value_error("align_vectors", None, e))?;
+        let out = output::<T>(py, 1, 2);
+        rows_mut::<T, 2>(&mut out.readwrite())[0] = z;
+        Ok((out.into_any(), rssd.to_f64().unwrap_or(f64::NAN)))
+    }
+    dispatch!(a, imp(py, a, b, weights))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(so3_mean, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_reduce, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_align_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_slerp_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_slerp_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_squad_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_squad_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_spline_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_spline_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_mean, m)?)?;
+    m.add_function(wrap_pyfunction!(so2_align_vectors, m)?)?;
+    Ok(())
+}

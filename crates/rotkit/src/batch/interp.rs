@@ -1,0 +1,135 @@
+//! Slice kernels for averaging, alignment, reduction and keyframe interpolation.
+//! Rotations are `[x, y, z, w]` (scipy's order); 2D rotations `[cos θ, sin θ]`.
+//! Keyframe times are `&[T]`, one per keyframe; query times one per output row.
+
+use super::try_map;
+use crate::so2::stats::{align_vectors_2d, circular_mean};
+use crate::so3::align::align_vectors;
+use crate::so3::{mean, spline};
+use crate::{Error, Quaternion, Real, UnitComplex, UnitQuaternion};
+use num_complex::Complex;
+
+type Q<T> = [T; 4];
+type V<T> = [T; 3];
+type Fail = (usize, Error);
+
+fn unit<T: Real>(q: &[Q<T>]) -> Vec<UnitQuaternion<T>> {
+    q.iter().map(|a| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))).collect()
+}
+#[inline(always)]
+fn o<T: Real>(u: UnitQuaternion<T>) -> Q<T> {
+    u.quaternion().to_xyzw()
+}
+
+/// Chordal means of `out.len()` equal-sized consecutive groups of `q` (and of `weights`).
+/// A failure reports the group index.
+pub fn mean_xyzw<T: Real>(q: &[Q<T>], weights: Option<&[T]>, out: &mut [Q<T>]) -> Result<(), Fail> {
+    let g = out.len();
+    if g == 0 || q.len() % g != 0 {
+        return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", q.len()))));
+    }
+    let k = q.len() / g;
+    let ids: Vec<usize> = (0..g).collect();
+    try_map(&ids, out, |&i| {
+        let u = unit(&q[i * k..(i + 1) * k]);
+        mean::chordal_mean(&u, weights.map(|w| &w[i * k..(i + 1) * k])).map(o)
+    })
+}
+
+/// Each `p[i]` reduced by the groups `left` and `right` (empty: the identity), with the
+/// chosen indices.
+pub fn reduce_xyzw<T: Real>(p: &[Q<T>], left: &[Q<T>], right: &[Q<T>], out: &mut [Q<T>], li: &mut [usize], ri: &mut [usize]) {
+    let (l, r) = (unit(left), unit(right));
+    let mut res = vec![(Quaternion::one().to_xyzw(), 0usize, 0usize); p.len()];
+    super::map(p, &mut res, |a| {
+        let (q, i, j) = mean::reduce(UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a)), &l, &r);
+        (o(q), i, j)
+    });
+    for (n, (q, i, j)) in res.into_iter().enumerate() {
+        (out[n], li[n], ri[n]) = (q, i, j);
+    }
+}
+
+/// `align_vectors` on `[x, y, z]` rows: the rotation `[x, y, z, w]`, the rssd, and the
+/// sensitivity matrix (row-major) when asked for.
+pub fn align_xyzw<T: Real>(a: &[V<T>], b: &[V<T>], weights: Option<&[T]>, sensitivity: bool) -> Result<(Q<T>, T, Option<[T; 9]>), Error> {
+    let r = align_vectors(a, b, weights, sensitivity)?;
+    Ok((o(r.rotation), r.rssd, r.sensitivity.map(|m| [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])))
+}
+
+/// Checks keyframe times and writes the segment rotation vectors of piecewise slerp.
+pub fn slerp_keys_xyzw<T: Real>(times: &[T], q: &[Q<T>], out: &mut [V<T>]) -> Result<(), Error> {
+    spline::check_times(times, q.len())?;
+    out.copy_from_slice(&spline::segment_rotvecs(&unit(q)));
+    Ok(())
+}
+
+/// Piecewise slerp at the query times `t`.
+pub fn slerp_eval_xyzw<T: Real>(times: &[T], q: &[Q<T>], rotvecs: &[V<T>], t: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
+    let u = unit(q);
+    try_map(t, out, |&t| spline::slerp_at(times, &u, rotvecs, t).map(o))
+}
+
+/// Checks keyframe times and writes squad's control points.
+pub fn squad_keys_xyzw<T: Real>(times: &[T], q: &[Q<T>], out: &mut [Q<T>]) -> Result<(), Error> {
+    spline::check_times(times, q.len())?;
+    for (o_, s) in out.iter_mut().zip(spline::squad_controls(&unit(q))) {
+        *o_ = o(s);
+    }
+    Ok(())
+}
+
+/// Squad at the query times `t`.
+pub fn squad_eval_xyzw<T: Real>(times: &[T], q: &[Q<T>], s: &[Q<T>], t: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
+    let (u, c) = (unit(q), unit(s));
+    try_map(t, out, |&t| spline::squad_at(times, &u, &c, t).map(o))
+}
+
+/// The rotation spline's cubic pieces, `[c₀, c₁, c₂]` flattened to 9 per segment.
+pub fn spline_keys_xyzw<T: Real>(times: &[T], q: &[Q<T>], out: &mut [[T; 9]]) -> Result<(), Error> {
+    let c = spline::cubic_coefficients(times, &unit(q))?;
+    for (o_, c) in out.iter_mut().zip(c) {
+        *o_ = core::array::from_fn(|i| c[i / 3][i % 3]);
+    }
+    Ok(())
+}
+
+fn pieces<T: Real>(c: &[[T; 9]]) -> Vec<[V<T>; 3]> {
+    c.iter().map(|c| [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]]).collect()
+}
+
+/// The rotation spline's rotations at the query times `t`.
+pub fn spline_rotation_xyzw<T: Real>(times: &[T], q: &[Q<T>], c: &[[T; 9]], t: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
+    let (u, p) = (unit(q), pieces(c));
+    try_map(t, out, |&t| spline::cubic_rotation(times, &u, &p, t).map(o))
+}
+
+/// The rotation spline's angular rates (`order = 1`) or accelerations (`order = 2`).
+pub fn spline_derivative<T: Real>(times: &[T], c: &[[T; 9]], order: u8, t: &[T], out: &mut [V<T>]) -> Result<(), Fail> {
+    let p = pieces(c);
+    match order {
+        1 => try_map(t, out, |&t| spline::cubic_rate(times, &p, t)),
+        2 => try_map(t, out, |&t| spline::cubic_acceleration(times, &p, t)),
+        _ => Err((0, Error::Invalid(format!("`order` must be 0, 1 or 2; got {order}")))),
+    }
+}
+
+/// Circular means of `out.len()` equal consecutive groups of 2D rotations.
+pub fn mean_so2<T: Real>(z: &[[T; 2]], weights: Option<&[T]>, out: &mut [[T; 2]]) -> Result<(), Fail> {
+    let g = out.len();
+    if g == 0 || z.len() % g != 0 {
+        return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", z.len()))));
+    }
+    let k = z.len() / g;
+    let ids: Vec<usize> = (0..g).collect();
+    try_map(&ids, out, |&i| {
+        let u: Vec<UnitComplex<T>> = z[i * k..(i + 1) * k].iter().map(|z| UnitComplex::new_unchecked(Complex::new(z[0], z[1]))).collect();
+        circular_mean(&u, weights.map(|w| &w[i * k..(i + 1) * k])).map(|m| [m.complex().re, m.complex().im])
+    })
+}
+
+/// The 2D least-squares alignment of `b` onto `a`: `[cos θ, sin θ]` and the rssd.
+pub fn align_so2<T: Real>(a: &[[T; 2]], b: &[[T; 2]], weights: Option<&[T]>) -> Result<([T; 2], T), Error> {
+    let (z, rssd) = align_vectors_2d(a, b, weights)?;
+    Ok(([z.complex().re, z.complex().im], rssd))
+}

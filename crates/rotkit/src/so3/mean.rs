@@ -1,0 +1,109 @@
+//! The chordal L2 mean of rotations and the reduction by symmetry groups.
+
+use super::UnitQuaternion;
+use crate::linalg::sym_eig;
+use crate::{Error, Quaternion, Real, Result};
+
+/// The weighted chordal L2 mean of rotations: the unit eigenvector of the largest
+/// eigenvalue of `Σ wᵢ qᵢ qᵢᵀ` (Markley, Cheng, Crassidis & Oshman 2007, "Averaging
+/// quaternions"; scipy's `Rotation.mean`). Each term is quadratic in `qᵢ`, so the
+/// result does not depend on the sign of any member.
+///
+/// `weights` gives one non-negative weight per rotation (`None`: all equal).
+///
+/// # Errors
+/// No rotations, a negative or non-finite weight, weights that sum to zero, or a
+/// mean that is not unique (the top eigenvalue is repeated, e.g. two rotations π apart
+/// with equal weights).
+///
+/// ```
+/// use rotkit::UnitQuaternion;
+/// use rotkit::so3::mean::chordal_mean;
+/// let a = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.2f64);
+/// let b = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.6f64);
+/// let m = chordal_mean(&[a, b], None).unwrap();
+/// assert!((m.angle_to(UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4)) < 1e-12));
+/// ```
+pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> Result<UnitQuaternion<T>> {
+    if q.is_empty() {
+        return Err(Error::Invalid("Mean of an empty rotation set is undefined.".into()));
+    }
+    if let Some(w) = weights {
+        if w.len() != q.len() {
+            return Err(Error::Invalid(format!(
+                "Expected `weights` to have number of values equal to number of rotations, got {} values and {} rotations.",
+                w.len(),
+                q.len()
+            )));
+        }
+    }
+    let mut k = [[T::zero(); 4]; 4];
+    let mut total = T::zero();
+    for (i, u) in q.iter().enumerate() {
+        let w = match weights {
+            Some(w) => w[i],
+            None => T::one(),
+        };
+        if !(w >= T::zero()) || !w.is_finite() {
+            return Err(Error::Invalid(format!(
+                "`weights` must be non-negative and finite; weights[{i}] is {w}"
+            )));
+        }
+        total = total + w;
+        let a = u.quaternion().to_wxyz();
+        for r in 0..4 {
+            for c in r..4 {
+                k[r][c] = k[r][c] + w * a[r] * a[c];
+            }
+        }
+    }
+    if total == T::zero() {
+        return Err(Error::Invalid("`weights` must not all be zero: the mean of nothing is undefined".into()));
+    }
+    for r in 0..4 {
+        for c in 0..r {
+            k[r][c] = k[c][r];
+        }
+    }
+    let (vals, vecs) = sym_eig(&k);
+    // The eigenvalues sum to `total`; a top eigenvalue repeated to a few ulps means
+    // every unit vector in a plane is an equally good mean.
+    if vals[3] - vals[2] <= T::c(64.0) * T::eps() * total {
+        return Err(Error::Invalid(format!(
+            "the mean rotation is not unique: the two largest eigenvalues of sum w q q^T are equal ({} and {})",
+            vals[3], vals[2]
+        )));
+    }
+    let v = Quaternion::from_wxyz([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
+    UnitQuaternion::try_new(v)
+}
+
+/// The scalar part of `l · p · r`, the cosine of half the angle of the reduced rotation.
+#[inline(always)]
+fn w_of<T: Real>(l: UnitQuaternion<T>, p: UnitQuaternion<T>, r: UnitQuaternion<T>) -> T {
+    (l * p * r).quaternion().w
+}
+
+/// Reduces `p` by the symmetry groups `left` and `right`: the `l · p · r` of smallest
+/// magnitude (largest `|w|`), with the indices of `l` and `r` (scipy's `Rotation.reduce`).
+/// An empty `left` or `right` stands for the identity alone. Ties go to the first pair
+/// in `left`-major order, as scipy's `argmax` does.
+pub fn reduce<T: Real>(
+    p: UnitQuaternion<T>,
+    left: &[UnitQuaternion<T>],
+    right: &[UnitQuaternion<T>],
+) -> (UnitQuaternion<T>, usize, usize) {
+    let id = [UnitQuaternion::identity()];
+    let ls = if left.is_empty() { &id[..] } else { left };
+    let rs = if right.is_empty() { &id[..] } else { right };
+    let (mut best, mut bi, mut bj) = (-T::one(), 0, 0);
+    for (i, &l) in ls.iter().enumerate() {
+        for (j, &r) in rs.iter().enumerate() {
+            let w = w_of(l, p, r).abs();
+            if w > best {
+                (best, bi, bj) = (w, i, j);
+            }
+        }
+    }
+    (ls[bi] * (p * rs[bj]), bi, bj)
+}
