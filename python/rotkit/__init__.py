@@ -13,6 +13,7 @@ from ._rotkit import get_num_threads, set_num_threads
 from .exceptions import GimbalLockWarning
 from .quaternion import Quaternion
 from .rotation import Rotation
+from ._interp import RotationSpline, Slerp, nlerp, squad  # issue 4
 from .so2 import Rotation2D, complex_matrix
 
 __all__ = [
@@ -20,9 +21,13 @@ __all__ = [
     "Quaternion",
     "Rotation",
     "Rotation2D",
+    "RotationSpline",
+    "Slerp",
     "complex_matrix",
     "get_num_threads",
+    "nlerp",
     "set_num_threads",
+    "squad",
 ]
 
 __version__ = "0.1.0"

@@ -212,6 +212,23 @@ class Rotation2D:
     def __repr__(self) -> str:
         return f"Rotation2D.from_angle({np.array2string(np.asarray(self.as_angle()), separator=', ')})"
 
+    # ------------------------------------------------------------------ statistics (issue 4, see _align.py)
+    def mean(self, weights=None) -> "Rotation2D":
+        """The weighted circular mean ``Σ wᵢ zᵢ / |Σ wᵢ zᵢ|`` of all the rotations, a single
+        Rotation2D (the chordal L2 mean). ``weights`` broadcast to ``shape``, non-negative."""
+        from ._align import mean_2d
+
+        return mean_2d(self, weights)
+
+    @staticmethod
+    def align_vectors(a, b, weights=None):
+        """The rotation minimizing ``Σ wᵢ |aᵢ − R bᵢ|²`` for 2D vectors ``a``, ``b`` of shape
+        ``(2,)`` or ``(N, 2)``, in closed form, and the rssd. One infinite weight aligns
+        its pair exactly. Returns ``(Rotation2D, rssd)``."""
+        from ._align import align_vectors_2d
+
+        return align_vectors_2d(a, b, weights)
+
 
 def _count(n, name: str) -> int:
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 0:

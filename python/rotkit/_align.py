@@ -1,0 +1,217 @@
+"""Averaging, reduction and alignment of rotations (``Rotation.mean``, ``.reduce``,
+``.align_vectors`` and their 2D counterparts on ``Rotation2D``).
+
+Input checking and reshaping only; the chordal mean (top eigenvector of
+``Σ w q qᵀ``), the reduction and Wahba's problem are solved in the Rust core
+(``rotkit::so3::{mean, align}``, ``rotkit::so2::stats``). Error messages follow
+scipy's where scipy has the same check.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _rotkit as _rk
+from ._arrays import as_real, common_dtype, flat
+
+__all__ = ["align_vectors", "mean", "reduce"]
+
+
+def _rotation_cls():
+    from .rotation import Rotation, _wrap
+
+    return Rotation, _wrap
+
+
+def _norm_axis(axis, nd: int, shape) -> tuple:
+    all_axes = tuple(range(nd))
+    if axis is None:
+        return all_axes
+    if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool):
+        axis = (int(axis),)
+    if not isinstance(axis, tuple) or not all(isinstance(a, (int, np.integer)) for a in axis):
+        raise ValueError("`axis` must be None, int, or tuple of ints.")
+    if axis != () and (nd == 0 or min(axis) < -nd or max(axis) > nd - 1):
+        raise ValueError(f"axis {axis} is out of bounds for rotation with shape {shape}.")
+    return tuple(sorted({int(a) % nd for a in axis}))
+
+
+def _weights(weights, shape, dtype):
+    """``weights`` broadcast to the batch ``shape``, checked (scipy's messages)."""
+    w = as_real(weights, "weights").astype(dtype, copy=False)
+    if np.any(w < 0):
+        raise ValueError("`weights` must be non-negative.")
+    if np.any(np.isnan(w)):
+        raise ValueError("`weights` must not contain NaN.")
+    try:
+        return np.broadcast_to(w, shape)
+    except ValueError:
+        raise ValueError(
+            f"Expected `weights` to be broadcastable to rotation shape, got shape {w.shape} for {shape} rotations."
+        ) from None
+
+
+def _group_mean(arr: np.ndarray, k: int, weights, axis, kernel):
+    """Shared reshaping of the 3D and 2D means: reduce ``axis`` of the batch of ``arr``
+    (``(..., k)`` rows), giving one rotation per kept index."""
+    shape = arr.shape[:-1]
+    if arr.ndim == 1:  # a single rotation is a batch of one
+        arr, shape = arr[None, :], (1,)
+        if axis not in (None, 0, -1, (), (0,), (-1,)):
+            raise ValueError(f"axis {axis} is out of bounds for rotation with shape ().")
+        axis = None if axis != () else ()
+    if 0 in shape:
+        raise ValueError("Mean of an empty rotation set is undefined.")
+    nd = len(shape)
+    red = _norm_axis(axis, nd, shape)
+    keep = tuple(i for i in range(nd) if i not in red)
+    order = keep + red
+    keep_shape = tuple(shape[i] for i in keep)
+    g = int(np.prod(keep_shape)) if keep_shape else 1
+    moved = np.transpose(arr, order + (nd,))
+    w = None
+    if weights is not None:
+        w = np.transpose(_weights(weights, shape, arr.dtype), order)
+        w = np.ascontiguousarray(w).reshape(-1, 1)
+    out = kernel(flat(moved, k), w, g)
+    return out.reshape(keep_shape + (k,))
+
+
+def mean(rot, weights=None, axis=None):
+    """The chordal L2 mean of ``rot`` over ``axis`` (default: all rotations).
+
+    The unit eigenvector of the largest eigenvalue of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley et al.
+    2007), so the sign of each quaternion does not matter. ``weights`` broadcast to
+    the rotations' shape and must be non-negative, not all zero. A mean that is not
+    unique (e.g. two rotations π apart, equally weighted) raises ValueError.
+    """
+    _, wrap = _rotation_cls()
+    q = rot._quat
+    out = _group_mean(q, 4, weights, axis, _rk.so3_mean)
+    return wrap(out)
+
+
+def reduce(rot, left=None, right=None, return_indices: bool = False):
+    """``l * p * r`` of smallest magnitude over ``l`` in ``left`` and ``r`` in ``right``
+    (scipy's ``Rotation.reduce``); ``None`` stands for the identity. With
+    ``return_indices`` also the indices into ``left`` and ``right`` (``None`` where
+    that group was not given)."""
+    Rotation, wrap = _rotation_cls()
+    for name, g in (("left", left), ("right", right)):
+        if g is not None and not isinstance(g, Rotation):
+            raise TypeError(f"{name} must be a Rotation or None, got {type(g).__name__}")
+    p = rot._quat
+    if left is None and right is None:
+        res = wrap(p.copy())
+        return (res, None, None) if return_indices else res
+    arrs = [p] + [g._quat for g in (left, right) if g is not None]
+    dt = common_dtype(*arrs)
+    fp = flat(p.astype(dt, copy=False), 4)
+    fl = None if left is None else flat(left._quat.astype(dt, copy=False), 4)
+    fr = None if right is None else flat(right._quat.astype(dt, copy=False), 4)
+    out, li, ri = _rk.so3_reduce(fp, fl, fr)
+    res = wrap(out.reshape(p.shape))
+    if not return_indices:
+        return res
+    bshape = p.shape[:-1] if p.ndim > 1 else (1,)
+    return res, (None if left is None else li.reshape(bshape)), (None if right is None else ri.reshape(bshape))
+
+
+def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
+    """The rotation ``C`` minimizing ``Σ wᵢ |aᵢ − C bᵢ|²`` (Wahba's problem), as scipy.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (3,) or (N, 3)
+        Vectors in the target and source frames.
+    weights : array_like, shape (N,), optional
+        Non-negative; one may be ``inf`` (that pair is aligned exactly).
+    return_sensitivity : bool
+        Also return scipy's sensitivity matrix (not with an infinite weight or N = 1).
+
+    Returns
+    -------
+    rotation : Rotation (single)
+    rssd : float
+        ``sqrt(Σ wᵢ |aᵢ − C bᵢ|²)``, leaving out an infinitely weighted pair.
+    sensitivity : ndarray, shape (3, 3), with ``return_sensitivity``.
+
+    Finite weights use Davenport's q-method (the SVD solution, determinant-corrected);
+    an infinite weight or a single pair uses the minimal rotation of the primary pair
+    followed by the best turn about it. Degenerate data (zero vectors, all vectors
+    parallel without an infinite weight) raise ValueError.
+    """
+    _, wrap = _rotation_cls()
+    a0 = as_real(a, "a")
+    b0 = as_real(b, "b")
+    dt = common_dtype(a0, b0)
+    a2 = np.atleast_2d(a0).astype(dt, copy=False)
+    b2 = np.atleast_2d(b0).astype(dt, copy=False)
+    if a2.shape[-1] != 3:
+        raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
+    if b2.shape[-1] != 3:
+        raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
+    if a2.shape != b2.shape:
+        raise ValueError(
+            f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
+        )
+    if a2.ndim > 2:
+        raise ValueError(
+            f"Expected inputs `a` and `b` to have shape (3,) or (N, 3), got {a0.shape} and {b0.shape} respectively."
+        )
+    n = a2.shape[0]
+    w = None
+    if weights is not None:
+        w = as_real(weights, "weights").astype(dt, copy=False)
+        if w.ndim != 1:
+            raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+        if w.shape[0] != n:
+            raise ValueError(
+                "Expected `weights` to have number of values equal to number of input vectors, "
+                f"got {w.shape[0]} values and {n} vectors."
+            )
+        if np.any(w < 0) or np.any(np.isnan(w)):
+            raise ValueError("`weights` may not contain negative values (or NaN)")
+        w = np.ascontiguousarray(w).reshape(-1, 1)
+    q, rssd, sens = _rk.so3_align_vectors(flat(a2, 3), flat(b2, 3), w, bool(return_sensitivity))
+    rot = wrap(q.reshape(4))
+    rssd = dt.type(rssd)
+    if return_sensitivity:
+        return rot, rssd, sens
+    return rot, rssd
+
+
+# ---------------------------------------------------------------------------- 2D
+
+
+def mean_2d(rot, weights=None):
+    """The weighted circular (chordal L2) mean of all the 2D rotations in ``rot``."""
+    from .so2 import _wrap
+
+    z = rot._z
+    return _wrap(_group_mean(z, 2, weights, None, _rk.so2_mean))
+
+
+def align_vectors_2d(a, b, weights=None):
+    """The 2D rotation minimizing ``Σ wᵢ |aᵢ − R bᵢ|²`` (closed form) and the rssd."""
+    from .so2 import _wrap
+
+    a0, b0 = as_real(a, "a"), as_real(b, "b")
+    dt = common_dtype(a0, b0)
+    a2 = np.atleast_2d(a0).astype(dt, copy=False)
+    b2 = np.atleast_2d(b0).astype(dt, copy=False)
+    for name, v, v0 in (("a", a2, a0), ("b", b2, b0)):
+        if v.ndim != 2 or v.shape[-1] != 2:
+            raise ValueError(f"Expected input `{name}` to have shape (2,) or (N, 2), got {v0.shape}")
+    if a2.shape != b2.shape:
+        raise ValueError(
+            f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
+        )
+    w = None
+    if weights is not None:
+        w = as_real(weights, "weights").astype(dt, copy=False)
+        if w.ndim != 1 or w.shape[0] != a2.shape[0]:
+            raise ValueError(f"Expected `weights` to have shape ({a2.shape[0]},), got {w.shape}")
+        w = np.ascontiguousarray(w).reshape(-1, 1)
+    z, rssd = _rk.so2_align_vectors(flat(a2, 2), flat(b2, 2), w)
+    return _wrap(z.reshape(2)), dt.type(rssd)
