@@ -26,6 +26,7 @@ test: build
 	$(PY) -m pytest
 
 bench: build
+	$(PY) -m pip install -q -r benchmarks/requirements.txt
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(PY) benchmarks/run.py
 
 accuracy: build

@@ -1,0 +1,382 @@
+"""The operations of the benchmark, one callable per library, and scipy's answer to check them.
+
+Each op is a `Case`: `setup(n, dtype)` makes inputs; `impls` maps a library name to
+`prepare(inputs) -> (fn, to_check)`, where `fn()` is what gets timed (the inputs
+already in that library's own representation, as its users would hold them) and
+`to_check(result)` turns its result into scipy's representation for the check.
+
+Conventions crossing libraries: rotkit and scipy store quaternions x, y, z, w; the
+peers w, x, y, z. Quaternions are compared up to sign. Euler angles are compared by
+turning them back into rotations with scipy. "ZYX" is intrinsic z-y'-x''
+(transforms3d's 'rzyx'); numpy-quaternion and quaternionic only have intrinsic
+ZYZ, so they are timed on their own ZYZ rows.
+"""
+
+from __future__ import annotations
+
+import importlib
+import warnings
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+from scipy.spatial.transform import Rotation as S
+
+import rotkit as rk
+
+PEERS = ["scipy", "numpy-quaternion", "quaternionic", "pyquaternion", "transforms3d"]
+MODULES = {"numpy-quaternion": "quaternion", "quaternionic": "quaternionic", "pyquaternion": "pyquaternion",
+           "transforms3d": "transforms3d"}
+
+
+def available() -> dict[str, object]:
+    """The peers importable here, by name (scipy always)."""
+    out = {}
+    for name, mod in MODULES.items():
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                out[name] = importlib.import_module(mod)
+        except ImportError:
+            pass
+    return out
+
+
+_mods = available()
+nq = _mods.get("numpy-quaternion")
+qi = _mods.get("quaternionic")
+pq = _mods.get("pyquaternion")
+t3d = _mods.get("transforms3d")
+if t3d is not None:
+    import transforms3d.euler as t3e
+    import transforms3d.quaternions as t3q
+
+
+def wxyz(q):
+    return np.ascontiguousarray(q[..., [3, 0, 1, 2]])
+
+
+def xyzw(q):
+    return np.ascontiguousarray(np.asarray(q)[..., [1, 2, 3, 0]])
+
+
+# ----------------------------------------------------------------------------- inputs
+def random_quats(n, dtype, rng):
+    q = rng.standard_normal((max(n, 1), 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[q[:, 3] < 0] *= -1
+    return q.astype(dtype)
+
+
+def inputs(n: int, dtype, seed: int = 5) -> dict:
+    """Every input any op needs, `n` rows (single elements when n == 1)."""
+    rng = np.random.default_rng(seed)
+    q1, q2 = random_quats(n, dtype, rng), random_quats(n, dtype, rng)
+    # Slerp's peers do not all take the shorter arc: give them pairs where it is the same.
+    q2[np.einsum("ij,ij->i", q1, q2) < 0] *= -1
+    v = rng.standard_normal((max(n, 1), 3)).astype(dtype)
+    # Angles well inside the Tait–Bryan/proper ranges, away from gimbal lock.
+    e = np.column_stack([rng.uniform(-3, 3, n), rng.uniform(-1.4, 1.4, n), rng.uniform(-3, 3, n)]).astype(dtype)
+    ezyz = e.copy()
+    ezyz[:, 1] += 1.5  # middle angle in (0.1, 2.9)
+    t = rng.uniform(0, 1, max(n, 1)).astype(dtype)
+    d = dict(q1=q1, q2=q2, v=v, e=e, ezyz=ezyz, t=t, v0=v[:1].copy())
+    d["m"] = S.from_quat(q1).as_matrix().astype(dtype)
+    d["rv"] = S.from_quat(q1).as_rotvec().astype(dtype)
+    if n == 1:
+        d = {k: (x[0] if k not in ("t",) else x[0].item()) for k, x in d.items()}
+    return d
+
+
+# ----------------------------------------------------------------------------- checks
+def close(a, b, tol):
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    return a.shape == b.shape and np.allclose(a, b, atol=tol, rtol=0)
+
+
+def close_quat(a, b, tol):
+    """Unit quaternions in the same order, equal up to sign."""
+    a, b = np.atleast_2d(np.asarray(a, dtype=np.float64)), np.atleast_2d(np.asarray(b, dtype=np.float64))
+    if a.shape != b.shape:
+        return False
+    d = np.abs(np.einsum("ij,ij->i", a, b))
+    return bool(np.all(np.abs(d - 1) < tol))
+
+
+@dataclass
+class Case:
+    name: str
+    kind: str  # 'quat' (xyzw), 'vec', 'mat', 'euler:<seq>', 'pquat' (wxyz general quaternion)
+    memory_bound: tuple | None  # (numbers read, numbers written) per element, for the floor
+    scipy_ref: Callable  # inputs -> scipy-representation result
+    impls: dict = field(default_factory=dict)
+    big: bool = True  # timed at N = 10^6
+    single: bool = True  # timed at N = 1
+
+
+def check(case: Case, got, ref, dtype) -> bool:
+    tol = 1e-9 if dtype == np.float64 else 2e-4
+    if case.kind == "quat":
+        return close_quat(got, ref, tol)
+    if case.kind == "pquat":
+        return close(got, ref, tol * max(1.0, float(np.max(np.abs(ref)))))
+    if case.kind.startswith("euler:"):
+        seq = case.kind.split(":")[1]
+        return close_quat(S.from_euler(seq, np.asarray(got, dtype=np.float64)).as_quat(),
+                          S.from_euler(seq, np.asarray(ref, dtype=np.float64)).as_quat(), tol)
+    return close(got, ref, tol * 10)
+
+
+# ----------------------------------------------------------------------------- the ops
+def _nq_arr(q):  # wxyz float array -> numpy-quaternion array (a view, no copy)
+    return nq.from_float_array(q)
+
+
+def _nq_out(a):
+    return xyzw(nq.as_float_array(a))
+
+
+def _qi_out(a):
+    return xyzw(np.asarray(a.ndarray))
+
+
+def _pq(q):
+    return pq.Quaternion(q[3], q[0], q[1], q[2])
+
+
+def _pq_out(p):
+    return xyzw(p.elements)
+
+
+def cases() -> list[Case]:
+    C = []
+
+    # from_quat ------------------------------------------------------------------
+    c = Case("from_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda q=d["q1"]: rk.Rotation.from_quat(q)), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda q=d["q1"]: S.from_quat(q)), lambda r: r.as_quat())
+    if nq:  # from_float_array is a view; numpy-quaternion does not normalize
+        c.impls["numpy-quaternion"] = lambda d: ((lambda q=wxyz(d["q1"]): nq.from_float_array(q)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda q=wxyz(d["q1"]): qi.array(q).normalized), _qi_out)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda q=d["q1"]: pq.Quaternion(q[3], q[0], q[1], q[2]).normalised), _pq_out)
+    C.append(c)
+
+    # as_quat (the memory floor's simplest case) ------------------------------------
+    c = Case("as_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_quat()), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_quat()), lambda x: x)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])): nq.as_float_array(a)), xyzw)
+    C.append(c)
+
+    # compose ----------------------------------------------------------------------
+    c = Case("compose R1*R2", "quat", (8, 4), lambda d: (S.from_quat(d["q1"]) * S.from_quat(d["q2"])).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda a=rk.Rotation.from_quat(d["q1"]), b=rk.Rotation.from_quat(d["q2"]): a * b),
+                                   lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda a=S.from_quat(d["q1"]), b=S.from_quat(d["q2"]): a * b), lambda r: r.as_quat())
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])), b=_nq_arr(wxyz(d["q2"])): a * b), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"])), b=qi.array(wxyz(d["q2"])): a * b), _qi_out)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=_pq(d["q1"]), b=_pq(d["q2"]): a * b), _pq_out)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda a=wxyz(d["q1"]), b=wxyz(d["q2"]): t3q.qmult(a, b)), xyzw)
+    C.append(c)
+
+    # apply N to N ------------------------------------------------------------------
+    c = Case("apply N×N", "vec", (7, 3), lambda d: S.from_quat(d["q1"]).apply(d["v"]))
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]), v=d["v"]: r.apply(v)), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]), v=d["v"]: r.apply(v)), lambda x: x)
+    if nq:  # rotate_vectors is an outer product (all rotations × all vectors): q v q* instead
+        c.impls["numpy-quaternion"] = lambda d: (
+            (lambda a=_nq_arr(wxyz(d["q1"])), v=d["v"]: nq.as_vector_part(a * nq.from_vector_part(v) * a.conj())),
+            lambda x: x)
+    if qi:
+        c.impls["quaternionic"] = lambda d: (
+            (lambda a=qi.array(wxyz(d["q1"])), v=d["v"]: (a * qi.array.from_vector_part(v) * a.conjugate()).vector),
+            lambda x: x)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=_pq(d["q1"]), v=d["v"]: a.rotate(v)), lambda x: np.asarray(x))
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda a=wxyz(d["q1"]), v=d["v"]: t3q.rotate_vector(v, a)), lambda x: x)
+    C.append(c)
+
+    # apply 1 to N -------------------------------------------------------------------
+    c = Case("apply 1×N", "vec", (3, 3), lambda d: S.from_quat(d["q1"][0]).apply(d["v"]), single=False)
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"][0]), v=d["v"]: r.apply(v)), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"][0]), v=d["v"]: r.apply(v)), lambda x: x)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"][0])), v=d["v"]: nq.rotate_vectors(a, v)),
+                                                 lambda x: x)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"][0])), v=d["v"]: a.rotate(v)), lambda x: x)
+    C.append(c)
+
+    # Euler -------------------------------------------------------------------------
+    c = Case("from_euler ZYX", "quat", None, lambda d: S.from_euler("ZYX", d["e"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda e=d["e"]: rk.Rotation.from_euler("ZYX", e)), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda e=d["e"]: S.from_euler("ZYX", e)), lambda r: r.as_quat())
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda e=d["e"]: t3e.euler2quat(e[0], e[1], e[2], "rzyx")), xyzw)
+    C.append(c)
+
+    c = Case("as_euler ZYX", "euler:ZYX", None, lambda d: S.from_quat(d["q1"]).as_euler("ZYX"))
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_euler("ZYX")), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_euler("ZYX")), lambda x: x)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda q=wxyz(d["q1"]): t3e.quat2euler(q, "rzyx")), lambda x: np.asarray(x))
+    C.append(c)
+
+    c = Case("from_euler ZYZ", "quat", None, lambda d: S.from_euler("ZYZ", d["ezyz"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda e=d["ezyz"]: rk.Rotation.from_euler("ZYZ", e)), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda e=d["ezyz"]: S.from_euler("ZYZ", e)), lambda r: r.as_quat())
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda e=d["ezyz"]: nq.from_euler_angles(e)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda e=d["ezyz"]: qi.array.from_euler_angles(e)), _qi_out)
+    C.append(c)
+
+    c = Case("as_euler ZYZ", "euler:ZYZ", None, lambda d: S.from_quat(d["q1"]).as_euler("ZYZ"))
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_euler("ZYZ")), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_euler("ZYZ")), lambda x: x)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])): nq.as_euler_angles(a)), lambda x: x)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"])): a.to_euler_angles), lambda x: np.asarray(x))
+    C.append(c)
+
+    # matrices ------------------------------------------------------------------------
+    c = Case("from_matrix", "quat", None, lambda d: S.from_matrix(d["m"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda m=d["m"]: rk.Rotation.from_matrix(m)), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda m=d["m"]: S.from_matrix(m)), lambda r: r.as_quat())
+    if nq:  # nonorthogonal=False: its fast path (Shepperd-like), trusting orthogonal input
+        c.impls["numpy-quaternion"] = lambda d: ((lambda m=d["m"]: nq.from_rotation_matrix(m, nonorthogonal=False)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda m=d["m"]: qi.array.from_rotation_matrix(m, nonorthogonal=False)), _qi_out)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda m=d["m"]: pq.Quaternion(matrix=m)), _pq_out)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda m=d["m"]: t3q.mat2quat(m)), xyzw)
+    C.append(c)
+
+    c = Case("as_matrix", "mat", (4, 9), lambda d: S.from_quat(d["q1"]).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_matrix()), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_matrix()), lambda x: x)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])): nq.as_rotation_matrix(a)), lambda x: x)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"])): a.to_rotation_matrix), lambda x: x)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=_pq(d["q1"]): a.rotation_matrix), lambda x: x)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda q=wxyz(d["q1"]): t3q.quat2mat(q)), lambda x: x)
+    C.append(c)
+
+    # rotation vectors ------------------------------------------------------------------
+    c = Case("from_rotvec", "quat", None, lambda d: S.from_rotvec(d["rv"]).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda v=d["rv"]: rk.Rotation.from_rotvec(v)), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda v=d["rv"]: S.from_rotvec(v)), lambda r: r.as_quat())
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda v=d["rv"]: nq.from_rotation_vector(v)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda v=d["rv"]: qi.array.from_rotation_vector(v)), _qi_out)
+    if t3d:
+        def t3_from_rv(d):
+            v = d["rv"]
+            th = float(np.linalg.norm(v))
+            return (lambda v=v, th=th: t3q.axangle2quat(v / th, th)), xyzw
+        c.impls["transforms3d"] = t3_from_rv
+    C.append(c)
+
+    c = Case("as_rotvec", "vec", None, lambda d: S.from_quat(d["q1"]).as_rotvec())
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_rotvec()), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_rotvec()), lambda x: x)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])): nq.as_rotation_vector(a)), lambda x: x)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"])): a.to_rotation_vector), lambda x: x)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda q=wxyz(d["q1"]): t3q.quat2axangle(q)),
+                                             lambda x: np.asarray(x[0]) * x[1])
+    C.append(c)
+
+    # inverse -------------------------------------------------------------------------------
+    c = Case("inv", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).inv().as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.inv()), lambda r: r.as_quat())
+    c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.inv()), lambda r: r.as_quat())
+    if nq:  # unit quaternions: the conjugate is the inverse
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"])): np.conjugate(a)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"])): a.conjugate()), _qi_out)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=_pq(d["q1"]): a.inverse), _pq_out)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda q=wxyz(d["q1"]): t3q.qconjugate(q)), xyzw)
+    C.append(c)
+
+    # slerp -----------------------------------------------------------------------------------
+    def scipy_slerp(d):
+        a, b = S.from_quat(d["q1"]), S.from_quat(d["q2"])
+        t = np.asarray(d["t"])
+        return a * S.from_rotvec((a.inv() * b).as_rotvec() * (t[..., None] if t.ndim else t))
+
+    c = Case("slerp", "quat", None, lambda d: scipy_slerp(d).as_quat())
+    c.impls["rotkit"] = lambda d: ((lambda a=rk.Rotation.from_quat(d["q1"]), b=rk.Rotation.from_quat(d["q2"]), t=d["t"]:
+                                    a.slerp(b, t)), lambda r: r.as_quat())
+    # scipy has no elementwise slerp: this is how its users write one (Slerp interpolates key frames).
+    c.impls["scipy"] = lambda d: ((lambda d=d: scipy_slerp(d)), lambda r: r.as_quat())
+    if nq:  # numpy-quaternion's elementwise slerp ufunc (slerp_evaluate takes one t)
+        c.impls["numpy-quaternion"] = lambda d: (
+            (lambda a=_nq_arr(wxyz(d["q1"])), b=_nq_arr(wxyz(d["q2"])), t=d["t"]: np.slerp_vectorized(a, b, t)), _nq_out)
+    if qi:
+        c.impls["quaternionic"] = lambda d: (
+            (lambda a=qi.array(wxyz(d["q1"])), b=qi.array(wxyz(d["q2"])), t=d["t"]: qi.slerp(a, b, t)), _qi_out)
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=_pq(d["q1"]), b=_pq(d["q2"]), t=d["t"]: pq.Quaternion.slerp(a, b, t)),
+                                             _pq_out)
+    C.append(c)
+
+    # general quaternion algebra (wxyz) -----------------------------------------------------------
+    def hamilton(p, q):  # the oracle: written out from the definition (ij = k)
+        pw, px, py, pz = np.moveaxis(np.asarray(p, dtype=np.float64), -1, 0)
+        qw, qx, qy, qz = np.moveaxis(np.asarray(q, dtype=np.float64), -1, 0)
+        return np.stack([pw * qw - px * qx - py * qy - pz * qz, pw * qx + px * qw + py * qz - pz * qy,
+                         pw * qy - px * qz + py * qw + pz * qx, pw * qz + px * qy - py * qx + pz * qw], axis=-1)
+
+    c = Case("Quaternion p*q", "pquat", (8, 4), lambda d: hamilton(wxyz(d["q1"]) * 2, wxyz(d["q2"])))
+    c.impls["rotkit"] = lambda d: ((lambda a=rk.Quaternion.from_wxyz(wxyz(d["q1"]) * 2), b=rk.Quaternion.from_wxyz(wxyz(d["q2"])):
+                                    a * b), lambda r: r.wxyz)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"]) * 2), b=_nq_arr(wxyz(d["q2"])): a * b),
+                                                 lambda r: nq.as_float_array(r))
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"]) * 2), b=qi.array(wxyz(d["q2"])): a * b),
+                                             lambda r: np.asarray(r.ndarray))
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=pq.Quaternion(wxyz(d["q1"]) * 2), b=pq.Quaternion(wxyz(d["q2"])): a * b),
+                                             lambda r: r.elements)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda a=wxyz(d["q1"]) * 2, b=wxyz(d["q2"]): t3q.qmult(a, b)), lambda x: x)
+    C.append(c)
+
+    c = Case("Quaternion conj", "pquat", (4, 4), lambda d: wxyz(d["q1"]) * 2 * np.array([1, -1, -1, -1]))
+    c.impls["rotkit"] = lambda d: ((lambda a=rk.Quaternion.from_wxyz(wxyz(d["q1"]) * 2): a.conj()), lambda r: r.wxyz)
+    if nq:
+        c.impls["numpy-quaternion"] = lambda d: ((lambda a=_nq_arr(wxyz(d["q1"]) * 2): np.conjugate(a)),
+                                                 lambda r: nq.as_float_array(r))
+    if qi:
+        c.impls["quaternionic"] = lambda d: ((lambda a=qi.array(wxyz(d["q1"]) * 2): a.conjugate()), lambda r: np.asarray(r.ndarray))
+    if pq:
+        c.impls["pyquaternion"] = lambda d: ((lambda a=pq.Quaternion(wxyz(d["q1"]) * 2): a.conjugate), lambda r: r.elements)
+    if t3d:
+        c.impls["transforms3d"] = lambda d: ((lambda a=wxyz(d["q1"]) * 2: t3q.qconjugate(a)), lambda x: x)
+    C.append(c)
+
+    return C
+
+
+# Libraries whose API is one element at a time: timed at N = 1 only.
+SINGLE_ONLY = {"pyquaternion", "transforms3d"}
