@@ -181,7 +181,9 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     let locked = near0 || near_pi;
     // Exactly locked to rounding: only the sum (near 0) or difference (near π) of the
     // outer angles is defined, so the third one (in the order written) becomes 0.
-    let exact = T::c(8.0) * T::eps();
+    // One ulp of π (2 eps): zeroing the third angle costs about (distance to the lock)/2
+    // in each quaternion component, so a wider band (8 eps was used) breaks the 4-eps round trip.
+    let exact = T::c(2.0) * T::eps();
     let (mut first, mut last);
     if mid.abs() <= exact || (mid - pi).abs() <= exact {
         let total = if mid.abs() <= exact { two * half_sum } else { two * half_diff };

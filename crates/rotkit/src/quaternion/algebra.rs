@@ -77,7 +77,15 @@ impl<T: Real> Quaternion<T> {
     /// [`try_normalize`](Self::try_normalize) to get an error instead.
     #[inline(always)]
     pub fn normalize(self) -> Self {
-        self / self.norm()
+        let n = self.norm();
+        if n.is_finite() && n >= T::min_positive_value() / T::eps() {
+            return self / n;
+        }
+        // |q| overflows (components near T::MAX) or is subnormal, where it rounds to a few
+        // bits: scale by the largest component first, so the result is still unit.
+        let m = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
+        let s = self / m;
+        s / s.norm()
     }
 
     /// [`normalize`](Self::normalize), or an error for a zero or non-finite quaternion.

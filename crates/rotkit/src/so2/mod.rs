@@ -54,11 +54,14 @@ impl<T: Real> UnitComplex<T> {
         if !(z.re.is_finite() && z.im.is_finite()) {
             return Err(Error::NonFinite { what: "complex number" });
         }
-        let n = z.re.hypot(z.im);
-        if n == T::zero() {
+        if z.re == T::zero() && z.im == T::zero() {
             return Err(Error::ZeroNorm { what: "complex number" });
         }
-        Ok(Self(Complex::new(z.re / n, z.im / n)))
+        // Scale by the larger part first: |z| of a subnormal z rounds to a few bits.
+        let m = z.re.abs().max(z.im.abs());
+        let (re, im) = (z.re / m, z.im / m);
+        let n = re.hypot(im);
+        Ok(Self(Complex::new(re / n, im / n)))
     }
 
     /// Trusts that `|z| = 1`.

@@ -17,6 +17,16 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn from_rotvec(v: [T; 3]) -> Self {
         let theta = norm3(v[0], v[1], v[2]);
+        if !theta.is_finite() {
+            // |v| overflows although v is finite: take the half angle and the axis from v
+            // scaled by its largest component (the angle is then only known mod 2π to
+            // ~1e292 rad, but the result is still a rotation, not NaN).
+            let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+            let u = [v[0] / m, v[1] / m, v[2] / m];
+            let nu = norm3(u[0], u[1], u[2]);
+            let (s, c) = (m * T::c(0.5) * nu).sin_cos();
+            return Self::new_unchecked(Quaternion::new(c, s * u[0] / nu, s * u[1] / nu, s * u[2] / nu));
+        }
         let half = theta * T::c(0.5);
         let s = T::c(0.5) * sinc(half);
         Self::new_unchecked(Quaternion::new(half.cos(), s * v[0], s * v[1], s * v[2]))
@@ -40,8 +50,16 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn from_mrp(p: [T; 3]) -> Self {
         let s = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
-        let d = T::one() + s;
         let two = T::c(2.0);
+        if !s.is_finite() {
+            // |p|² overflows: the same formula divided through by |p|², with r = 1/|p|.
+            let n = norm3(p[0], p[1], p[2]);
+            let r = T::one() / n;
+            let d = T::one() + r * r;
+            let k = two * r / d;
+            return Self::new_unchecked(Quaternion::new(-(T::one() - r * r) / d, k * (p[0] / n), k * (p[1] / n), k * (p[2] / n)));
+        }
+        let d = T::one() + s;
         Self::new_unchecked(Quaternion::new((T::one() - s) / d, two * p[0] / d, two * p[1] / d, two * p[2] / d))
     }
 
