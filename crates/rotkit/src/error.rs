@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// A quaternion or complex number of norm 0 where a unit one is needed.
-    #[error("{what} has zero norm; a rotation needs a non-zero {what}")]
+    #[error("{what} has zero norm; expected a non-zero {what}")]
     ZeroNorm { what: &'static str },
     /// NaN or infinity where a finite number is needed.
     #[error("{what} has a non-finite component (NaN or inf); expected finite values")]

@@ -7,7 +7,7 @@ use num_traits::{Float, FloatConst};
 ///
 /// One generic code path serves both widths, so each formula is written once.
 pub trait Real:
-    Float + FloatConst + Debug + Display + Default + Send + Sync + 'static + core::iter::Sum
+    Float + FloatConst + Debug + Display + core::fmt::LowerExp + Default + Send + Sync + 'static + core::iter::Sum
 {
     /// Converts a literal. Exact for the small constants used by the Taylor branches.
     fn c(x: f64) -> Self;
