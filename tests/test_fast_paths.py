@@ -1,0 +1,228 @@
+"""The fast paths give the same answers as the simple ones.
+
+The batch kernels split work over threads only for batches of at least PAR_MIN
+elements whose timed head predicts enough work (rotkit::batch::probe); the bindings
+skip rust-numpy's borrow table for small inputs and copy strided ones; Quaternion
+has shortcuts for equal-shape operands. Each test compares those paths with an
+independent answer (scipy, or the Hamilton product written out) or with the same
+call on one thread, at sizes on both sides of the thresholds, and for strided,
+Fortran-ordered, N-D and float32 input. Elementwise kernels do the same arithmetic
+per element however they are split, so one and two threads must agree bit for bit.
+"""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as S
+
+import rotkit as rk
+from rotkit import _rotkit as _rk
+
+PAR_MIN = _rk.PAR_MIN
+# Both sides of PAR_MIN, and one batch big enough that even a 1 ns/element kernel splits.
+SIZES = [1, 7, PAR_MIN - 1, PAR_MIN, PAR_MIN + 1, 300_000]
+
+
+def unit_quats(n, seed=0, dtype=np.float64):
+    q = np.random.default_rng(seed).standard_normal((n, 4))
+    return (q / np.linalg.norm(q, axis=1, keepdims=True)).astype(dtype)
+
+
+def same_rotation(a, b, tol):
+    """Quaternion arrays equal up to sign, row by row."""
+    d = np.abs(np.einsum("ij,ij->i", np.asarray(a, np.float64), np.asarray(b, np.float64)))
+    assert np.all(np.abs(d - 1) < tol), np.max(np.abs(d - 1))
+
+
+def hamilton(p, q):
+    """ij = k, written out from the definition: the oracle for Quaternion products."""
+    pw, px, py, pz = np.moveaxis(p, -1, 0)
+    qw, qx, qy, qz = np.moveaxis(q, -1, 0)
+    return np.stack([pw * qw - px * qx - py * qy - pz * qz, pw * qx + px * qw + py * qz - pz * qy,
+                     pw * qy - px * qz + py * qw + pz * qx, pw * qz + px * qy - py * qx + pz * qw], axis=-1)
+
+
+@pytest.fixture
+def threads():
+    """Runs a test body under a given thread count and restores the count afterwards."""
+    saved = rk.get_num_threads()
+
+    def use(n):
+        rk.set_num_threads(n)
+
+    yield use
+    rk.set_num_threads(saved)
+
+
+OPS = {
+    "from_quat": (lambda m, d: m.from_quat(d["q"]).as_quat()),
+    "compose": (lambda m, d: (m.from_quat(d["q"]) * m.from_quat(d["p"])).as_quat()),
+    "inv": (lambda m, d: m.from_quat(d["q"]).inv().as_quat()),
+    "apply": (lambda m, d: m.from_quat(d["q"]).apply(d["v"])),
+    "apply_one_to_n": (lambda m, d: m.from_quat(d["q"][0]).apply(d["v"])),
+    "apply_n_to_one": (lambda m, d: m.from_quat(d["q"]).apply(d["v"][0])),
+    "as_matrix": (lambda m, d: m.from_quat(d["q"]).as_matrix()),
+    "from_matrix": (lambda m, d: m.from_matrix(d["m"]).as_quat()),
+    "from_rotvec": (lambda m, d: m.from_rotvec(d["rv"]).as_quat()),
+    "as_rotvec": (lambda m, d: m.from_quat(d["q"]).as_rotvec()),
+    "from_euler": (lambda m, d: m.from_euler("ZYX", d["e"]).as_quat()),
+    "as_euler": (lambda m, d: m.from_quat(d["q"]).as_euler("ZYX")),
+}
+QUAT_RESULT = {"from_quat", "compose", "inv", "from_matrix", "from_rotvec", "from_euler"}
+
+
+def data(n, dtype=np.float64):
+    rng = np.random.default_rng(n)
+    q, p = unit_quats(n, 1, dtype), unit_quats(n, 2, dtype)
+    e = np.column_stack([rng.uniform(-3, 3, n), rng.uniform(-1.4, 1.4, n), rng.uniform(-3, 3, n)]).astype(dtype)
+    return dict(q=q, p=p, v=rng.standard_normal((n, 3)).astype(dtype), e=e,
+                m=S.from_quat(q).as_matrix().astype(dtype), rv=S.from_quat(q).as_rotvec().astype(dtype))
+
+
+def compare(name, got, want, tol):
+    if name in QUAT_RESULT:
+        same_rotation(got.reshape(-1, 4), want.reshape(-1, 4), tol)
+    elif name == "as_euler":  # compare the rotations the angles give
+        same_rotation(S.from_euler("ZYX", got).as_quat(), S.from_euler("ZYX", want).as_quat(), tol)
+    else:
+        np.testing.assert_allclose(got, want, atol=tol, rtol=0)
+
+
+@pytest.mark.parametrize("n", SIZES)
+@pytest.mark.parametrize("name", sorted(OPS))
+def test_batch_ops_agree_with_scipy_on_both_sides_of_par_min(name, n):
+    d = data(n)
+    compare(name, OPS[name](rk.Rotation, d), OPS[name](S, d), 1e-12)
+
+
+@pytest.mark.parametrize("n", [PAR_MIN - 1, PAR_MIN + 1, 300_000])
+@pytest.mark.parametrize("name", sorted(OPS))
+def test_two_threads_give_the_one_thread_result_bit_for_bit(name, n, threads):
+    d = data(n)
+    threads(1)
+    one = OPS[name](rk.Rotation, d)
+    threads(2)
+    two = OPS[name](rk.Rotation, d)
+    assert one.dtype == two.dtype
+    np.testing.assert_array_equal(one, two)
+
+
+@pytest.mark.parametrize("n", [PAR_MIN - 1, 300_000])
+def test_slerp_agrees_with_scipy_on_both_sides_of_par_min(n):
+    q, p = unit_quats(n, 3), unit_quats(n, 4)
+    t = np.random.default_rng(5).uniform(0, 1, n)
+    a, b = S.from_quat(q), S.from_quat(p)
+    want = (a * S.from_rotvec((a.inv() * b).as_rotvec() * t[:, None])).as_quat()
+    got = rk.Rotation.from_quat(q).slerp(rk.Rotation.from_quat(p), t).as_quat()
+    same_rotation(got, want, 1e-12)
+
+
+@pytest.mark.parametrize("n", [5, PAR_MIN + 1, 300_000])
+@pytest.mark.parametrize("name", sorted(OPS))
+def test_float32_in_is_float32_out_and_agrees_with_scipy(name, n):
+    d32 = data(n, np.float32)
+    got = OPS[name](rk.Rotation, d32)
+    assert got.dtype == np.float32
+    want = OPS[name](S, {k: v.astype(np.float64) for k, v in d32.items()})
+    compare(name, got, want, 2e-5 if name != "from_matrix" else 5e-5)
+
+
+@pytest.mark.parametrize("n", [3, PAR_MIN + 3, 300_000])
+def test_strided_and_fortran_inputs_give_the_contiguous_result(n):
+    d = data(2 * n)
+    q, v = d["q"], d["v"]
+    strided_q, strided_v = q[::2], v[::2]
+    cont_q, cont_v = np.ascontiguousarray(strided_q), np.ascontiguousarray(strided_v)
+    r = rk.Rotation.from_quat(cont_q)
+    np.testing.assert_array_equal(rk.Rotation.from_quat(strided_q).as_quat(), r.as_quat())
+    np.testing.assert_array_equal(rk.Rotation.from_quat(np.asfortranarray(cont_q)).as_quat(), r.as_quat())
+    np.testing.assert_array_equal(r.apply(strided_v), r.apply(cont_v))
+    np.testing.assert_allclose(r.apply(strided_v), S.from_quat(cont_q).apply(cont_v), atol=1e-12, rtol=0)
+    # The bindings themselves take strided and N-D (..., k) arrays, copying only the strided one.
+    np.testing.assert_array_equal(_rk.so3_inverse(strided_q), _rk.so3_inverse(cont_q))
+    np.testing.assert_array_equal(_rk.so3_compose(strided_q, strided_q), _rk.so3_compose(cont_q, cont_q))
+    three_d = cont_q[: (n // 3) * 3].reshape(n // 3, 3, 4)
+    np.testing.assert_array_equal(_rk.so3_inverse(three_d), _rk.so3_inverse(three_d.reshape(-1, 4)))
+
+
+def test_inputs_are_not_mutated_by_the_fast_paths():
+    q = unit_quats(PAR_MIN + 5)
+    keep = q.copy()
+    r = rk.Rotation.from_quat(q)
+    (r * r).inv().apply(q[:, :3])
+    _rk.so3_inverse(q[::2])
+    np.testing.assert_array_equal(q, keep)
+
+
+@pytest.mark.parametrize("n", [PAR_MIN + 1, 300_000])
+def test_first_failing_index_is_reported_when_the_batch_is_split(n):
+    q = unit_quats(n)
+    late, early = n - 3, PAR_MIN // 2 + 17  # early is past the timed head, inside the first chunks
+    q[late] = 0.0
+    q[early] = 0.0
+    with pytest.raises(ValueError, match=rf"quat\[{early}\]"):
+        rk.Rotation.from_quat(q)
+    q[early] = q[early + 1]
+    with pytest.raises(ValueError, match=rf"quat\[{late}\]"):
+        rk.Rotation.from_quat(q)
+    q[late] = q[late - 1]
+    q[3] = np.nan  # inside the timed head
+    with pytest.raises(ValueError, match=r"quat\[3\]"):
+        rk.Rotation.from_quat(q)
+
+
+# ------------------------------------------------------------------ Quaternion shortcuts
+def wxyz_data(shape, seed, dtype=np.float64):
+    return (np.random.default_rng(seed).standard_normal(shape + (4,)) * 3).astype(dtype)
+
+
+@pytest.mark.parametrize("shape", [(), (1,), (5,), (2, 3), (PAR_MIN + 1,)])
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_quaternion_product_and_conjugate_fast_paths_match_the_definition(shape, dtype):
+    a, b = wxyz_data(shape, 1, dtype), wxyz_data(shape, 2, dtype)
+    p, q = rk.Quaternion.from_wxyz(a), rk.Quaternion.from_wxyz(b)
+    pq = p * q
+    assert pq.shape == shape and pq.dtype == dtype
+    tol = 1e-12 if dtype == np.float64 else 1e-4
+    np.testing.assert_allclose(pq.wxyz, hamilton(a.astype(np.float64), b.astype(np.float64)), atol=tol * 30, rtol=0)
+    c = p.conj()
+    assert c.shape == shape and c.dtype == dtype
+    np.testing.assert_array_equal(c.wxyz, a * np.array([1, -1, -1, -1], dtype=dtype))
+
+
+def test_quaternion_fast_path_results_are_independent_arrays():
+    p, q = rk.Quaternion(1, 2, 3, 4), rk.Quaternion(0, 5, 6, 0)
+    r = p * q
+    r2 = p * q
+    assert not np.shares_memory(r.wxyz, r2.wxyz)
+    assert str(r) == "-28 - 19i + 26j - 3k"
+    assert str(p.conj()) == "1 - 2i - 3j - 4k"
+    assert p.wxyz.tolist() == [1, 2, 3, 4]
+
+
+def test_quaternion_mixed_shapes_and_dtypes_still_broadcast():
+    a, b = wxyz_data((4,), 3), wxyz_data((), 4, np.float32)
+    got = rk.Quaternion.from_wxyz(a) * rk.Quaternion.from_wxyz(b)
+    assert got.dtype == np.float64 and got.shape == (4,)
+    np.testing.assert_allclose(got.wxyz, hamilton(a, b.astype(np.float64)[None]), atol=1e-12, rtol=0)
+
+
+def test_strided_quaternion_rows_go_through_the_bindings_as_copies():
+    a = wxyz_data((40,), 5)
+    np.testing.assert_allclose(_rk.quat_mul(a[::2], a[1::2]), hamilton(a[::2], a[1::2]), atol=1e-12, rtol=0)
+    np.testing.assert_array_equal(_rk.quat_conj(a[::3]), a[::3] * [1, -1, -1, -1])
+
+
+# ------------------------------------------------------------------ the benchmark's floor
+@pytest.mark.parametrize("cols", [(4, 4), (8, 4), (7, 3), (3, 3), (4, 9)])
+@pytest.mark.parametrize("n", [3, PAR_MIN + 1])
+def test_copy_floor_moves_the_input_values(cols, n):
+    a, b = cols
+    src = np.random.default_rng(0).standard_normal((n, a))
+    out = _rk.copy_floor(src, b)
+    assert out.shape == (n, b)
+    np.testing.assert_array_equal(out, src[:, np.arange(b) % a])
+
+
+def test_copy_floor_rejects_shapes_it_has_no_kernel_for():
+    with pytest.raises(TypeError, match="src"):
+        _rk.copy_floor(np.zeros((3, 5)), 2)
