@@ -1,0 +1,290 @@
+"""The bad-input contract of docs/errors.md, walked case by case.
+
+Each case calls one public entry point with one class of bad input and must end in
+the documented exception (type and message naming the argument) or, where the
+contract says the input is valid (empty batches, int data), in a finite result of the
+documented shape. In every case the input arrays are unchanged afterwards and no
+``out=`` array is partly written.
+
+`python tests/test_error_contract.py` prints the table of docs/errors.md from CASES.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import rotkit as rk
+
+R, Q, R2 = rk.Rotation, rk.Quaternion, rk.Rotation2D
+
+NAN, INF = np.nan, np.inf
+Q1 = np.array([0.0, 0.0, 0.0, 1.0])
+QN = np.array([[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0]])
+V3 = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+
+
+class Valid:
+    """A valid result: `check(result)` must hold; it is also checked to be finite."""
+
+    def __init__(self, what, check):
+        self.what, self.check = what, check
+
+
+def empty(shape):
+    return Valid(f"empty result, shape {shape}", lambda r: _arr(r).shape == shape)
+
+
+def _arr(r):
+    if isinstance(r, R):
+        return r.as_quat()
+    if isinstance(r, Q):
+        return r.wxyz
+    if isinstance(r, R2):
+        return r.as_matrix()
+    return np.asarray(r)
+
+
+def rot(quat):
+    return R.from_quat(quat)
+
+
+# (id, entry point, bad-input class, fn(*inputs), inputs, expected, message regex)
+CASES = []
+
+
+def case(entry, klass, fn, inputs, expected, match=None):
+    CASES.append((f"{entry} | {klass}", entry, klass, fn, inputs, expected, match))
+
+
+TE, VE, IE = TypeError, ValueError, IndexError
+
+# ------------------------------------------------------------ Rotation constructors
+for name, fn, k in [
+    ("Rotation.from_quat", R.from_quat, 4),
+    ("Rotation.from_rotvec", R.from_rotvec, 3),
+    ("Rotation.from_mrp", R.from_mrp, 3),
+    ("Rotation.from_matrix", R.from_matrix, 9),
+]:
+    shape = (3, 3) if k == 9 else (k,)
+    arg = {4: "quat", 3: "rot_?vec" if "rotvec" in name else "mrp", 9: "matrix"}[k]
+    case(name, "wrong type", lambda fn=fn: fn("abc"), [], TE, arg)
+    case(name, "wrong type", lambda fn=fn: fn(None), [], TE, arg)
+    case(name, "wrong type", lambda fn=fn: fn(object()), [], TE, arg)
+    case(name, "wrong shape", lambda a, fn=fn: fn(a), [np.ones(k + 1 if k != 9 else (3, 4))], VE, arg)
+    case(name, "wrong shape", lambda fn=fn: fn(1.0), [], VE, arg)
+    case(name, "empty batch", lambda a, fn=fn: fn(a), [np.zeros((0,) + shape)], empty((0, 4)))
+    good = {4: Q1, 3: np.array([0.1, 0.2, 0.3]), 9: np.eye(3)}[k]
+    for bad in (NAN, INF, -INF):
+        a = np.array([good, good]).astype(float)
+        a.reshape(2, -1)[1, 0] = bad
+        case(name, "NaN or inf", lambda a, fn=fn: fn(a), [a], VE, rf"{arg}.*(?i:non-finite|nan|inf|finite)")
+    for dt, cls in [(np.complex128, "complex"), (bool, "bool"), (object, "object"), (str, "str")]:
+        a = np.array(good).astype(dt)
+        case(name, f"wrong dtype ({cls})", lambda a, fn=fn: fn(a), [a], TE, arg)
+    case(name, "int dtype (valid)", lambda a, fn=fn: fn(a), [np.array(good).astype(np.int64)],
+         Valid("float64 rotation", lambda r: r.as_quat().dtype == np.float64))
+    case(name, "degrees with radians-only data" if k != 3 or "mrp" in name else "degrees (valid)",
+         (lambda a, fn=fn: fn(a, degrees=True)), [good],
+         TE if k != 3 or "mrp" in name else Valid("rotation", lambda r: True), "degrees" if k != 3 or "mrp" in name else None)
+
+case("Rotation.from_quat", "zero-norm quaternion", lambda a: R.from_quat(a), [np.array([Q1, np.zeros(4)])], VE, r"quat\[1\].*zero norm")
+case("Rotation.from_quat", "tiny/huge norm (valid)", lambda a: R.from_quat(a), [np.array([Q1 * 1e-300, Q1 * 1e300])],
+     Valid("unit quaternions", lambda r: np.allclose(r.as_quat(), Q1)))
+case("Rotation.from_matrix", "reflection", lambda a: R.from_matrix(a), [np.diag([1.0, 1.0, -1.0])], VE, r"matrix.*determinant")
+case("Rotation.from_matrix", "singular", lambda a: R.from_matrix(a), [np.diag([1.0, 1.0, 0.0])], VE, r"matrix.*determinant")
+case("Rotation.from_matrix", "singular (zero)", lambda a: R.from_matrix(a), [np.zeros((3, 3))], VE, r"matrix.*determinant")
+
+# from_euler
+case("Rotation.from_euler", "unknown Euler sequence", lambda a: R.from_euler("xyq", a), [np.zeros(3)], VE, "seq")
+case("Rotation.from_euler", "unknown Euler sequence", lambda a: R.from_euler("xYz", a), [np.zeros(3)], VE, "seq")
+case("Rotation.from_euler", "unknown Euler sequence", lambda a: R.from_euler("xxy", a), [np.zeros(3)], VE, "seq")
+case("Rotation.from_euler", "unknown Euler sequence", lambda a: R.from_euler("xyzx", a), [np.zeros(4)], VE, "seq")
+case("Rotation.from_euler", "unknown Euler sequence", lambda a: R.from_euler("", a), [np.zeros(0)], VE, "seq")
+case("Rotation.from_euler", "wrong type", lambda a: R.from_euler(3, a), [np.zeros(3)], TE, "seq")
+case("Rotation.from_euler", "wrong type", lambda: R.from_euler("xyz", "abc"), [], TE, "angles")
+case("Rotation.from_euler", "wrong shape", lambda a: R.from_euler("xyz", a), [np.zeros(2)], VE, "angles")
+case("Rotation.from_euler", "wrong shape", lambda a: R.from_euler("xyz", a), [np.zeros((2, 4))], VE, "angles")
+case("Rotation.from_euler", "empty batch", lambda a: R.from_euler("xyz", a), [np.zeros((0, 3))], empty((0, 4)))
+for bad in (NAN, INF):
+    case("Rotation.from_euler", "NaN or inf", lambda a: R.from_euler("xyz", a), [np.array([[0.0, 0.0, 0.0], [0.0, bad, 0.0]])], VE, r"angles.*(?i:non-finite|nan|inf|finite)")
+for dt, cls in [(np.complex128, "complex"), (bool, "bool"), (object, "object")]:
+    case("Rotation.from_euler", f"wrong dtype ({cls})", lambda a: R.from_euler("xyz", a), [np.zeros(3).astype(dt)], TE, "angles")
+
+# identity / random
+case("Rotation.identity", "wrong type", lambda: R.identity("3"), [], TE, "num")
+case("Rotation.identity", "out-of-range count", lambda: R.identity(-1), [], VE, "num")
+case("Rotation.identity", "empty batch", lambda: R.identity(0), [], empty((0, 4)))
+case("Rotation.random", "out-of-range count", lambda: R.random(-1), [], VE, "num")
+case("Rotation.random", "empty batch", lambda: R.random(0, rng=1), [], empty((0, 4)))
+
+# ------------------------------------------------------------ Rotation readers
+for meth in ["as_quat", "as_matrix", "as_rotvec", "as_mrp"]:
+    case(f"Rotation.{meth}", "empty batch", lambda m=meth: getattr(R.from_quat(np.zeros((0, 4))), m)(), [],
+         Valid("empty result", lambda r: r.shape[0] == 0))
+case("Rotation.as_quat", "degrees with radians-only data", lambda: rot(Q1).as_quat(degrees=True), [], TE, "degrees")
+case("Rotation.as_matrix", "degrees with radians-only data", lambda: rot(Q1).as_matrix(degrees=True), [], TE, "degrees")
+case("Rotation.as_mrp", "degrees with radians-only data", lambda: rot(Q1).as_mrp(degrees=True), [], TE, "degrees")
+case("Rotation.as_euler", "unknown Euler sequence", lambda: rot(Q1).as_euler("xyq"), [], VE, "seq")
+case("Rotation.as_euler", "unknown Euler sequence", lambda: rot(Q1).as_euler("xy"), [], VE, "seq")
+case("Rotation.as_euler", "unknown Euler sequence", lambda: rot(Q1).as_euler("xXz"), [], VE, "seq")
+case("Rotation.as_euler", "wrong type", lambda: rot(Q1).as_euler(None), [], TE, "seq")
+case("Rotation.as_euler", "empty batch", lambda: R.from_quat(np.zeros((0, 4))).as_euler("xyz"), [], empty((0, 3)))
+out_bad = np.zeros((3, 3), dtype=np.float32)
+case("Rotation.as_matrix", "wrong dtype (out)", lambda o: rot(Q1).as_matrix(out=o), [out_bad], VE, "out")
+case("Rotation.as_matrix", "wrong shape (out)", lambda o: rot(QN).as_matrix(out=o), [np.zeros((3, 3))], VE, "out")
+case("Rotation.as_matrix", "wrong type (out)", lambda: rot(Q1).as_matrix(out=[[0.0] * 3] * 3), [], TE, "out")
+
+# ------------------------------------------------------------ apply
+case("Rotation.apply", "wrong type", lambda: rot(Q1).apply("abc"), [], TE, "vectors")
+case("Rotation.apply", "wrong shape", lambda v: rot(Q1).apply(v), [np.ones(4)], VE, r"\(3,\)|vectors")
+case("Rotation.apply", "empty batch", lambda v: rot(Q1).apply(v), [np.zeros((0, 3))], empty((0, 3)))
+case("Rotation.apply", "empty batch (rotations)", lambda v: R.from_quat(np.zeros((0, 4))).apply(v), [np.ones(3)], empty((0, 3)))
+for bad in (NAN, INF):
+    case("Rotation.apply", "NaN or inf", lambda v: rot(Q1).apply(v), [np.array([[1.0, 2.0, 3.0], [bad, 0.0, 0.0]])], VE, r"vectors.*(?i:non-finite|nan|inf|finite)")
+for dt, cls in [(np.complex128, "complex"), (bool, "bool"), (object, "object"), (str, "str")]:
+    case("Rotation.apply", f"wrong dtype ({cls})", lambda v: rot(Q1).apply(v), [np.ones(3).astype(dt)], TE, "vectors")
+case("Rotation.apply", "non-broadcastable batch sizes", lambda v: rot(QN).apply(v), [np.ones((3, 3))], VE, "rotations")
+out_apply = np.full((3, 3), 7.0)
+case("Rotation.apply", "non-broadcastable (out= untouched)", lambda v, o: rot(QN).apply(v, out=o), [np.ones((3, 3)), out_apply], VE, "rotations")
+case("Rotation.apply", "degrees with radians-only data", lambda v: rot(Q1).apply(v, degrees=True), [np.ones(3)], TE, "degrees")
+
+# ------------------------------------------------------------ compose, inv, pow, slerp
+case("Rotation.__mul__", "wrong type", lambda: rot(Q1) * 2.0, [], TE, None)
+case("Rotation.__mul__", "wrong type", lambda: rot(Q1) * Q(1.0), [], TE, None)
+case("Rotation.__mul__", "non-broadcastable batch sizes", lambda: rot(QN) * rot(np.array([Q1] * 3)), [], VE, "rotations")
+case("Rotation.__mul__", "empty batch", lambda: R.from_quat(np.zeros((0, 4))) * rot(Q1), [], empty((0, 4)))
+case("Rotation.inv", "empty batch", lambda: R.from_quat(np.zeros((0, 4))).inv(), [], empty((0, 4)))
+case("Rotation.__pow__", "wrong type", lambda: rot(Q1) ** "2", [], TE, "n")
+case("Rotation.__pow__", "wrong dtype (complex)", lambda: rot(Q1) ** 2j, [], TE, "n")
+for bad in (NAN, INF):
+    case("Rotation.__pow__", "NaN or inf", lambda b=bad: rot(QN) ** b, [], VE, r"n.*(?i:non-finite|nan|inf|finite)")
+case("Rotation.__pow__", "non-broadcastable batch sizes", lambda t: rot(QN) ** t, [np.ones(3)], VE, "n")
+case("Rotation.__pow__", "empty batch", lambda: R.from_quat(np.zeros((0, 4))) ** 0.5, [], empty((0, 4)))
+case("Rotation.__pow__", "huge exponent", lambda: rot(np.array([0.1, 0.2, 0.3, 0.9])) ** 1e300, [], Valid("finite", lambda r: True))
+case("Rotation.slerp", "wrong type", lambda: rot(Q1).slerp(Q1, 0.5), [], TE, "other")
+for bad in (NAN, INF):
+    case("Rotation.slerp", "NaN or inf", lambda b=bad: rot(Q1).slerp(rot(QN[1]), b), [], VE, r"t.*(?i:non-finite|nan|inf|finite)")
+case("Rotation.slerp", "non-broadcastable batch sizes", lambda: rot(QN).slerp(rot(np.array([Q1] * 3)), 0.5), [], VE, "broadcast")
+case("Rotation.slerp", "wrong dtype (complex)", lambda: rot(Q1).slerp(rot(Q1), 0.5j), [], TE, "t")
+
+# ------------------------------------------------------------ getitem
+case("Rotation.__getitem__", "out-of-range index", lambda: rot(QN)[2], [], IE, None)
+case("Rotation.__getitem__", "out-of-range index", lambda: rot(QN)[-3], [], IE, None)
+case("Rotation.__getitem__", "single rotation", lambda: rot(Q1)[0], [], TE, "ingle")
+case("Rotation.__getitem__", "wrong type", lambda: rot(QN)["a"], [], IE, None)
+case("Rotation.__getitem__", "empty slice (valid)", lambda: rot(QN)[2:], [], empty((0, 4)))
+case("Rotation.__len__", "single rotation", lambda: len(rot(Q1)), [], TE, "ingle")
+
+# ------------------------------------------------------------ Quaternion
+case("Quaternion()", "wrong type", lambda: Q("a", 0, 0, 0), [], TE, "w")
+case("Quaternion()", "wrong dtype (complex)", lambda: Q(1j, 0, 0, 0), [], TE, "w")
+case("Quaternion()", "non-broadcastable batch sizes", lambda: Q(np.ones(2), np.ones(3)), [], VE, None)
+case("Quaternion.from_wxyz", "wrong shape", lambda a: Q.from_wxyz(a), [np.ones(3)], VE, "wxyz")
+case("Quaternion.from_wxyz", "wrong type", lambda: Q.from_wxyz("abcd"), [], TE, "wxyz")
+case("Quaternion.from_wxyz", "empty batch", lambda a: Q.from_wxyz(a), [np.zeros((0, 4))], empty((0, 4)))
+for dt, cls in [(np.complex128, "complex"), (bool, "bool"), (object, "object")]:
+    case("Quaternion.from_wxyz", f"wrong dtype ({cls})", lambda a: Q.from_wxyz(a), [np.ones(4).astype(dt)], TE, "wxyz")
+case("Quaternion.from_xyzw", "wrong shape", lambda a: Q.from_xyzw(a), [np.ones(5)], VE, "xyzw")
+for meth in ["normalized", "inv", "to_rotation"]:
+    case(f"Quaternion.{meth}", "zero-norm quaternion", lambda a, m=meth: getattr(Q.from_wxyz(a), m)(), [np.array([[1.0, 0, 0, 0], [0.0, 0, 0, 0]])], VE, r"\[1\].*zero norm")
+    case(f"Quaternion.{meth}", "NaN or inf", lambda a, m=meth: getattr(Q.from_wxyz(a), m)(), [np.array([1.0, NAN, 0, 0])], VE, r"(?i:non-finite|nan|inf|finite)")
+    case(f"Quaternion.{meth}", "empty batch", lambda a, m=meth: getattr(Q.from_wxyz(a), m)(), [np.zeros((0, 4))], Valid("empty", lambda r: _arr(r).shape[0] == 0))
+case("Quaternion.__mul__", "non-broadcastable batch sizes", lambda a, b: Q.from_wxyz(a) * Q.from_wxyz(b), [np.ones((2, 4)), np.ones((3, 4))], VE, "broadcast")
+case("Quaternion.__mul__", "wrong type", lambda: Q(1.0) * "a", [], TE, None)
+case("Quaternion.__add__", "non-broadcastable batch sizes", lambda a, b: Q.from_wxyz(a) + Q.from_wxyz(b), [np.ones((2, 4)), np.ones((3, 4))], VE, "broadcast")
+case("Quaternion.__truediv__", "division by zero", lambda: Q(1.0, 2, 3, 4) / 0.0, [], ZeroDivisionError, "zero")
+case("Quaternion.__truediv__", "zero-norm quaternion", lambda: Q(1.0) / Q(0.0), [], VE, "zero norm")
+case("Quaternion.__pow__", "wrong type", lambda: Q(1.0, 2, 3, 4) ** "2", [], TE, None)
+case("Quaternion.__getitem__", "out-of-range index", lambda a: Q.from_wxyz(a)[2], [np.ones((2, 4))], IE, None)
+case("Quaternion.__getitem__", "single quaternion", lambda: Q(1.0)[0], [], TE, "single")
+case("Quaternion.dot", "wrong type", lambda: Q(1.0).dot(1.0), [], TE, "other")
+
+# ------------------------------------------------------------ Rotation2D, complex_matrix
+case("Rotation2D()", "wrong type", lambda: R2(1.0), [], TE, "from_angle")
+case("Rotation2D.from_angle", "wrong type", lambda: R2.from_angle("a"), [], TE, "theta")
+case("Rotation2D.from_angle", "empty batch", lambda a: R2.from_angle(a), [np.zeros(0)], Valid("empty", lambda r: r.shape == (0,)))
+for bad in (NAN, INF):
+    case("Rotation2D.from_angle", "NaN or inf", lambda a: R2.from_angle(a), [np.array([0.0, bad])], VE, r"theta.*(?i:non-finite|nan|inf|finite)")
+for dt, cls in [(np.complex128, "complex"), (bool, "bool"), (object, "object")]:
+    case("Rotation2D.from_angle", f"wrong dtype ({cls})", lambda a: R2.from_angle(a), [np.zeros(2).astype(dt)], TE, "theta")
+case("Rotation2D.from_complex", "zero-norm", lambda z: R2.from_complex(z), [np.array([1.0 + 0j, 0j])], VE, r"z\[1\].*zero norm")
+case("Rotation2D.from_complex", "NaN or inf", lambda z: R2.from_complex(z), [np.array([1.0 + 0j, complex(NAN, 0)])], VE, r"z\[1\].*(?i:non-finite|nan|inf|finite)")
+case("Rotation2D.from_complex", "wrong type", lambda: R2.from_complex("1+1j"), [], TE, "z")
+case("Rotation2D.from_complex", "empty batch", lambda z: R2.from_complex(z), [np.zeros(0, complex)], Valid("empty", lambda r: r.shape == (0,)))
+case("Rotation2D.from_complex", "degrees with radians-only data", lambda: R2.from_complex(1j, degrees=True), [], TE, "degrees")
+case("Rotation2D.from_matrix", "wrong shape", lambda m: R2.from_matrix(m), [np.eye(3)], VE, "matrix")
+case("Rotation2D.from_matrix", "reflection", lambda m: R2.from_matrix(m), [np.diag([1.0, -1.0])], VE, r"matrix.*determinant")
+case("Rotation2D.from_matrix", "singular", lambda m: R2.from_matrix(m), [np.zeros((2, 2))], VE, r"matrix.*determinant")
+case("Rotation2D.from_matrix", "NaN or inf", lambda m: R2.from_matrix(m), [np.array([[1.0, 0], [0, NAN]])], VE, r"matrix.*(?i:non-finite|nan|inf|finite)")
+case("Rotation2D.from_matrix", "empty batch", lambda m: R2.from_matrix(m), [np.zeros((0, 2, 2))], Valid("empty", lambda r: r.shape == (0,)))
+case("Rotation2D.apply", "wrong shape", lambda p: R2.from_angle(0.3).apply(p), [np.ones(3)], VE, "points")
+case("Rotation2D.apply", "NaN or inf", lambda p: R2.from_angle(0.3).apply(p), [np.array([1.0, NAN])], VE, r"points.*(?i:non-finite|nan|inf|finite)")
+case("Rotation2D.apply", "non-broadcastable batch sizes", lambda p: R2.from_angle(np.ones(2)).apply(p), [np.ones((3, 2))], VE, "broadcast")
+case("Rotation2D.apply", "empty batch", lambda p: R2.from_angle(0.3).apply(p), [np.zeros((0, 2))], empty((0, 2)))
+case("Rotation2D.__mul__", "non-broadcastable batch sizes", lambda: R2.from_angle(np.ones(2)) * R2.from_angle(np.ones(3)), [], VE, "broadcast")
+case("Rotation2D.__pow__", "NaN or inf", lambda: R2.from_angle(0.3) ** NAN, [], VE, r"t.*(?i:non-finite|nan|inf|finite)")
+case("Rotation2D.__getitem__", "out-of-range index", lambda: R2.from_angle(np.ones(2))[2], [], IE, None)
+case("Rotation2D.__getitem__", "single rotation", lambda: R2.from_angle(1.0)[0], [], TE, "single")
+case("complex_matrix", "wrong type", lambda: rk.complex_matrix("1j"), [], TE, "z")
+case("complex_matrix", "empty batch", lambda z: rk.complex_matrix(z), [np.zeros(0, complex)], empty((0, 2, 2)))
+case("complex_matrix", "wrong dtype (object)", lambda z: rk.complex_matrix(z), [np.array([1j], dtype=object)], TE, "z")
+
+# ------------------------------------------------------------ set_num_threads
+
+
+def _threads(n):
+    old = rk.get_num_threads()
+    try:
+        rk.set_num_threads(n)
+    finally:
+        rk.set_num_threads(old)
+
+
+case("set_num_threads", "out-of-range count", lambda: _threads(0), [], VE, "n")
+case("set_num_threads", "out-of-range count", lambda: _threads(-1), [], VE, "n")
+case("set_num_threads", "wrong type", lambda: _threads("4"), [], TE, None)
+case("set_num_threads", "wrong type", lambda: _threads(2.5), [], TE, None)
+
+
+def _finite(r):
+    a = _arr(r)
+    return a.dtype.kind in "fc" and np.all(np.isfinite(a))
+
+
+@pytest.mark.parametrize("cid, entry, klass, fn, inputs, expected, match", CASES, ids=[c[0] for c in CASES])
+def test_error_contract(cid, entry, klass, fn, inputs, expected, match):
+    before = [np.array(a, copy=True) for a in inputs]
+    if isinstance(expected, Valid):
+        r = fn(*inputs)
+        assert _finite(r), f"{cid}: non-finite result {r!r}"
+        assert expected.check(r), f"{cid}: expected {expected.what}, got {r!r}"
+    else:
+        with pytest.raises(expected, match=match) as info:
+            fn(*inputs)
+        assert type(info.value) in (expected, *expected.__subclasses__()), f"{cid}: {type(info.value)}"
+    for a, b in zip(inputs, before):
+        assert a.dtype == b.dtype and a.shape == b.shape, f"{cid}: input changed shape or dtype"
+        assert np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"), f"{cid}: input mutated"
+
+
+def _doc_rows():
+    rows = []
+    for cid, entry, klass, fn, inputs, expected, match in CASES:
+        if isinstance(expected, Valid):
+            exp, msg = "valid", expected.what
+        else:
+            exp = expected.__name__
+            try:
+                fn(*[np.array(a, copy=True) for a in inputs])
+                msg = "(no exception raised today: contract violation)"
+            except Exception as e:  # noqa: BLE001
+                msg = str(e).replace("|", "\\|").replace("\n", " ")
+                if not isinstance(e, expected):
+                    msg = f"(today: {type(e).__name__}: {msg})"
+        rows.append(f"| `{entry}` | {klass} | {exp} | {msg} |")
+    return rows
+
+
+if __name__ == "__main__":
+    print("\n".join(_doc_rows()))
