@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, common_dtype, flat, last_dim
+from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
 from .exceptions import GimbalLockWarning
 
 __all__ = ["Rotation"]
@@ -134,6 +134,7 @@ class Rotation:
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+        check_finite(v, "rotvec")
         return _wrap(_rk.so3_from_rotvec(flat(v, 3)).reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
@@ -142,6 +143,7 @@ class Rotation:
         p = as_real(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
+        check_finite(p, "mrp")
         return _wrap(_rk.so3_from_mrp(flat(p, 3)).reshape(p.shape[:-1] + (4,)))
 
     @staticmethod
@@ -170,6 +172,7 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
+        check_finite(a, "angles")
         out = _rk.so3_from_euler(seq, flat(a, n_axes))
         return _wrap(out.reshape(a.shape[:-1] + (4,)))
 
@@ -190,6 +193,7 @@ class Rotation:
             ok = False
         if not ok:
             raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
+        check_finite(a, "angles")
         # Pad to three axes with zero angles: a zero turn about any axis is the identity.
         dt = common_dtype(ax, a)
         if n < 3:
@@ -277,8 +281,9 @@ class Rotation:
         At gimbal lock a :class:`GimbalLockWarning` is raised unless ``suppress_warnings``."""
         if not isinstance(seq, str):
             raise TypeError(f"seq must be a str, got {type(seq).__name__}")
-        if len(seq) != 3:
-            raise ValueError(f"Expected 3 axes, got {seq!r}.")
+        n_axes, _ = _rk.euler_check(seq)  # names `seq` and what is wrong with it
+        if n_axes != 3:
+            raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
         q = self._quat
         ang, locked = _rk.so3_to_euler(seq, flat(q, 4))
         _gimbal(locked, suppress_warnings)
@@ -363,6 +368,8 @@ class Rotation:
             if t.ndim != 0:
                 raise ValueError(f"Array exponent must be a scalar, got shape {t.shape}.")
         tn = float(t)
+        if not np.isfinite(tn):
+            raise ValueError(f"the exponent n must be finite, got {tn}")
         if tn == -1:
             return _wrap(_rk.so3_inverse(flat(q, 4)).reshape(q.shape))
         if tn == 1:
@@ -465,7 +472,8 @@ class Rotation:
         q = self._quat[indexer]
         if q.ndim == 0 or q.shape[-1] != 4:
             raise IndexError(f"index {indexer!r} does not select whole rotations")
-        return _wrap(np.ascontiguousarray(q))
+        # A copy, never a view: setting items of the result must not change ``self``.
+        return _wrap(np.array(q, copy=True, order="C"))
 
     def __setitem__(self, indexer, value: "Rotation") -> None:
         if self._quat.ndim == 1:
