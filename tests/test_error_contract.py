@@ -268,6 +268,20 @@ def test_error_contract(cid, entry, klass, fn, inputs, expected, match):
         assert np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"), f"{cid}: input mutated"
 
 
+def _call_text(fn, inputs):
+    """The call of a case as written in CASES, with its input arrays, for the doc table."""
+    import inspect
+    import re
+
+    src = " ".join(inspect.getsource(fn).split())
+    m = re.search(r"lambda[^:]*:\s*(.*?)(?:, \[|, \[\]|$)", src)
+    text = m.group(1) if m else "?"
+    args = [np.array2string(np.asarray(a), separator=",", threshold=6).replace("\n", "") for a in inputs]
+    if args:
+        text += "  with " + "; ".join(f"{a} ({np.asarray(i).dtype})" for a, i in zip(args, inputs))
+    return text.replace("|", "\\|").replace("`", "'")
+
+
 def _doc_rows():
     rows = []
     for cid, entry, klass, fn, inputs, expected, match in CASES:
@@ -282,9 +296,63 @@ def _doc_rows():
                 msg = str(e).replace("|", "\\|").replace("\n", " ")
                 if not isinstance(e, expected):
                     msg = f"(today: {type(e).__name__}: {msg})"
-        rows.append(f"| `{entry}` | {klass} | {exp} | {msg} |")
+        call = _call_text(fn, inputs)
+        if call.startswith("fn("):
+            call = entry + call[2:]
+        rows.append(f"| `{entry}` | {klass} | `{call}` | {exp} | {msg} |")
     return rows
 
 
+HEADER = """# Bad input: the contract
+
+Every public entry point of rotkit, against every class of bad input, with the exception
+it raises and its exact message. `tests/test_error_contract.py` walks this whole table
+(its `CASES` list is the source; `python tests/test_error_contract.py > docs/errors.md`
+regenerates this page). In every case: no panic, no NaN or inf in a result, the input
+arrays are unchanged afterwards, and an `out=` array is not partly written.
+
+## The rules
+
+- **Wrong type** (a string, `None`, an arbitrary object where an array is expected; a non-str
+  Euler sequence; a non-`Rotation` operand): `TypeError`. Operators return `NotImplemented`,
+  so Python raises its own `TypeError: unsupported operand type(s)`.
+- **Wrong dtype**: complex, boolean, object and string arrays are a `TypeError` where real
+  numbers are expected (complex is valid for `Rotation2D.from_complex`, `Rotation2D.apply`
+  and `complex_matrix`). Integer arrays are valid and computed in float64, as in NumPy and
+  scipy. float32 stays float32; every other real dtype becomes float64.
+- **Wrong shape** (last axis not 4 / 3 / (3, 3) / 2, a scalar where a vector is needed):
+  `ValueError` naming the argument, the expected shape and the shape received.
+- **Empty batch** (`(0, 4)` quaternions, `(0, 3, 3)` matrices, `(0, 3)` vectors, `num=0`):
+  **valid**, as in scipy: the result is an empty batch of the right trailing shape.
+- **NaN or inf** in an input that becomes a rotation, is turned by one, or is an exponent
+  or interpolation parameter: `ValueError` naming the argument (and the first bad index for
+  batches). The general `Quaternion` algebra (`*`, `+`, `-`, `exp`, `log`, `norm`) is
+  arithmetic like ndarray and propagates NaN/inf by IEEE rules; its `normalized`, `inv` and
+  `to_rotation` reject non-finite input.
+- **Zero-norm quaternion / complex number**: `ValueError ... has zero norm`. A quaternion of norm
+  1e-300 or 1e300 is valid and normalized exactly (scaled first).
+- **Reflection or singular matrix** (`det <= 0`): `ValueError ... determinant ... <= 0`. A
+  non-orthogonal matrix with `det > 0` is valid and projected to the nearest rotation.
+- **Unknown Euler sequence** (letters outside xyz, mixed case, a repeated neighbour, wrong
+  length; fewer than 3 axes for `as_euler`): `ValueError` naming `seq`.
+- **Out-of-range index**: `IndexError`, as for a NumPy array; indexing or `len()` of a single
+  rotation or quaternion is a `TypeError`.
+- **Non-broadcastable batch sizes**: `ValueError` naming both operands and their batch shapes.
+- **`degrees=` given to radians-free data** (`from_quat`, `from_matrix`, `from_mrp`, `as_quat`,
+  `as_matrix`, `as_mrp`, `apply`, `Rotation2D.from_complex`): `TypeError: unexpected keyword
+  argument 'degrees'`: these take no angles, so the flag is refused rather than ignored.
+- **`set_num_threads(n)`**: `n` must be a positive int: `ValueError` for 0 or negative,
+  `TypeError` for a non-int. The thread count is rotkit's only global state.
+
+Rows marked *contract violation* show what rotkit does today where it breaks the rule; the test
+fails on them until it is fixed.
+
+## The table
+
+| entry point | bad input | call | exception | message |
+|---|---|---|---|---|
+"""
+
+
 if __name__ == "__main__":
-    print("\n".join(_doc_rows()))
+    print(HEADER + "\n".join(_doc_rows()))
