@@ -63,9 +63,31 @@ fn segment_open<T: Real>(times: &[T], t: T) -> Result<(usize, T)> {
     Ok((i, t - times[i]))
 }
 
+/// `p⁻¹ q`, the rotation from `p` to `q`, as the Hamilton product `p* q` written in
+/// scalar–vector form: `(p_w q_w + p_v·q_v, p_w q_v − q_w p_v − p_v × q_v)`. In this form
+/// equal keyframes give exactly the identity (`p_w q_v − q_w p_v` and `p_v × p_v` cancel
+/// term by term), so a spline through constant keyframes has exactly zero rates. It
+/// is not renormalized: it feeds `to_rotvec`, which does not depend on the norm.
+#[inline]
+fn between<T: Real>(p: UnitQuaternion<T>, q: UnitQuaternion<T>) -> UnitQuaternion<T> {
+    let (p, q) = (p.quaternion(), q.quaternion());
+    let (pv, qv) = ([p.x, p.y, p.z], [q.x, q.y, q.z]);
+    let c = cross(pv, qv);
+    let w = p.w * q.w + dot3(pv, qv);
+    let v: V<T> = core::array::from_fn(|i| (p.w * qv[i] - q.w * pv[i]) - c[i]);
+    UnitQuaternion::new_unchecked(crate::Quaternion::new(w, v[0], v[1], v[2]))
+}
+
+/// `a · b` without renormalizing: a keyframe times a rotation built from a rotation
+/// vector is unit to a few ulps, is not chained, and is exact when `a` is the identity.
+#[inline(always)]
+fn then<T: Real>(a: UnitQuaternion<T>, b: UnitQuaternion<T>) -> UnitQuaternion<T> {
+    UnitQuaternion::new_unchecked(a.quaternion() * b.quaternion())
+}
+
 /// The rotation vectors `log(qᵢ⁻¹ qᵢ₊₁)` of each segment, the shorter way round.
 pub fn segment_rotvecs<T: Real>(q: &[UnitQuaternion<T>]) -> Vec<V<T>> {
-    q.windows(2).map(|w| (w[0].inverse() * w[1]).to_rotvec()).collect()
+    q.windows(2).map(|w| between(w[0], w[1]).to_rotvec()).collect()
 }
 
 /// Piecewise slerp: `qᵢ · exp(α ρᵢ)` with `α` the fraction of segment `i` and `ρᵢ` from
@@ -73,7 +95,7 @@ pub fn segment_rotvecs<T: Real>(q: &[UnitQuaternion<T>]) -> Vec<V<T>> {
 pub fn slerp_at<T: Real>(times: &[T], q: &[UnitQuaternion<T>], rotvecs: &[V<T>], t: T) -> Result<UnitQuaternion<T>> {
     let (i, a) = segment_closed(times, t)?;
     let r = rotvecs[i];
-    Ok(q[i] * UnitQuaternion::from_rotvec([r[0] * a, r[1] * a, r[2] * a]))
+    Ok(then(q[i], UnitQuaternion::from_rotvec([r[0] * a, r[1] * a, r[2] * a])))
 }
 
 // ------------------------------------------------------------------------- squad
@@ -88,8 +110,7 @@ pub fn squad_controls<T: Real>(q: &[UnitQuaternion<T>]) -> Vec<UnitQuaternion<T>
             if i == 0 || i + 1 == n {
                 return q[i];
             }
-            let inv = q[i].inverse();
-            let (p, m) = ((inv * q[i + 1]).to_rotvec(), (inv * q[i - 1]).to_rotvec());
+            let (p, m) = (between(q[i], q[i + 1]).to_rotvec(), between(q[i], q[i - 1]).to_rotvec());
             let c = T::c(-0.25);
             q[i] * UnitQuaternion::from_rotvec([c * (p[0] + m[0]), c * (p[1] + m[1]), c * (p[2] + m[2])])
         })
@@ -316,7 +337,7 @@ fn piece<T: Real>(c: &[V<T>; 3], s: T) -> (V<T>, V<T>, V<T>) {
 /// The spline's rotation at `t` (extrapolated outside `[t₀, t_{N−1}]` from the end pieces).
 pub fn cubic_rotation<T: Real>(times: &[T], q: &[UnitQuaternion<T>], c: &[[V<T>; 3]], t: T) -> Result<UnitQuaternion<T>> {
     let (i, s) = segment_open(times, t)?;
-    Ok(q[i] * UnitQuaternion::from_rotvec(piece(&c[i], s).0))
+    Ok(then(q[i], UnitQuaternion::from_rotvec(piece(&c[i], s).0)))
 }
 
 /// The spline's angular rate `ω = A(ρ)⁻¹ ρ̇` at `t`, in the frame of `qᵢ`'s image (rad per unit time).
