@@ -316,6 +316,7 @@ class Rotation:
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+        check_finite(v, "vectors")  # a NaN would come out as a silent NaN vector
         q = self._quat
         if v.dtype != q.dtype:
             dt = common_dtype(q, v)
@@ -416,6 +417,7 @@ class Rotation:
             raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
         a, b = self._quat, other._quat
         tt = as_real(t, "t")
+        check_finite(tt, "t")
         dt = common_dtype(a, b)
         a, b, tt = a.astype(dt, copy=False), b.astype(dt, copy=False), tt.astype(dt, copy=False)
         shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
