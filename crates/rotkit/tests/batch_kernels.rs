@@ -117,7 +117,8 @@ macro_rules! batch_laws {
 
         #[test]
         fn euler_kernels_are_the_element_formulas_for_every_convention() {
-            let n = BIG;
+            // An Euler conversion costs enough that just past PAR_MIN already splits.
+            let n = PAR_MIN + 4099;
             let a = rotations(n, 8);
             for seq in SEQUENCES {
                 let s = EulerSeq::parse(seq).unwrap();

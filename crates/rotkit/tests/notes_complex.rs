@@ -3,6 +3,9 @@
 //! `sin`/`cos`/`sqrt` and checked to 1e-12; ERRATA's printed digits are checked to
 //! the precision they are printed with.
 
+// 2.718 and 1.618 are the notes' example numbers, not approximations of e and φ.
+#![allow(clippy::approx_constant)]
+
 use num_complex::Complex;
 use rotkit::so2::complex_matrix;
 use rotkit::{Quaternion, UnitComplex};
@@ -56,7 +59,10 @@ fn multiplying_by_the_quaternion_i_turns_the_complex_plane_90_degrees() {
 fn rotating_2_minus_2i_by_30_degrees_gives_1_plus_sqrt3_and_1_minus_sqrt3() {
     // (cos30 + i sin30)(2 − 2i) = (2 cos30 + 2 sin30) + (2 sin30 − 2 cos30) i = (√3 + 1) + (1 − √3) i.
     let exact = Complex::new(1.0 + 3f64.sqrt(), 1.0 - 3f64.sqrt());
-    assert!(close(exact, Complex::new(2.7320508075688772, -0.7320508075688772), 1e-15));
+    // The brief's 17 digits; they round to the same f64 as 1 ± √3.
+    #[allow(clippy::excessive_precision)]
+    let given = Complex::new(2.7320508075688772, -0.7320508075688772);
+    assert!(close(exact, given, 1e-15));
     let r = UnitComplex::from_angle(30f64.to_radians());
     let p = r.rotate(Complex::new(2.0, -2.0));
     assert!(close(p, exact, TOL), "{p}");

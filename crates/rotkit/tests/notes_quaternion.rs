@@ -2,6 +2,9 @@
 //! corrected values. Integer examples are checked exactly; the rest to 1e-12 against
 //! closed forms, and to ERRATA's printed digits.
 
+// 2.718 and 1.618 are the notes' example numbers, not approximations of e and φ.
+#![allow(clippy::approx_constant)]
+
 mod common;
 
 use common::hamilton;

@@ -37,7 +37,7 @@ macro_rules! from_matrix_laws {
         fn is_polar_factor(r: &M, m: &M, tol: f64) -> Result<(), String> {
             let h = mat_mul(&transpose3(r), m).map(|row| row.map(f));
             let asym = (0..3).flat_map(|i| (0..3).map(move |j| (i, j))).map(|(i, j)| (h[i][j] - h[j][i]).abs()).fold(0.0, nan_max);
-            if !(asym <= tol * frobenius(m)) {
+            if asym.is_nan() || asym > tol * frobenius(m) {
                 return Err(format!("Rᵀ M is not symmetric: {asym:e} (tolerance {:e})", tol * frobenius(m)));
             }
             let m1 = h[0][0];
