@@ -323,6 +323,7 @@ ROUND_TRIPS = {
 
 @pytest.mark.parametrize("dtype, tol", [(np.float64, 1e-12), (np.float32, 2e-6)])
 @pytest.mark.parametrize("rep", sorted(ROUND_TRIPS))
+@settings(max_examples=25)  # 62 parametrizations; the adversarial kinds are drawn often enough
 @given(q=quat_batches())
 def test_round_trip(rep, dtype, tol, q):
     to, back = ROUND_TRIPS[rep]
