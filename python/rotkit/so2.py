@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, common_dtype, flat, last_dim
+from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
 
 __all__ = ["Rotation2D", "complex_matrix"]
 
@@ -78,6 +78,7 @@ class Rotation2D:
     def from_angle(cls, theta, degrees: bool = False) -> "Rotation2D":
         """``e^{iθ}``. ``theta`` : float or array_like, shape (...)."""
         t = angles_in(theta, "theta", degrees)
+        _finite(t, "theta")
         return _wrap(_rk.so2_from_angle(flat(t[..., None], 1)).reshape(t.shape + (2,)))
 
     @classmethod
@@ -139,6 +140,7 @@ class Rotation2D:
         else:
             p = as_real(points, "points")
             last_dim(p, 2, "points", "2D points as x, y; or pass complex numbers")
+        check_finite(p, "points")
         z = self._z
         dt = common_dtype(z, p)
         a, b, shape = broadcast_pair(z.astype(dt, copy=False), p.astype(dt, copy=False), 2, 2, ("rotations", "points"))
@@ -166,6 +168,7 @@ class Rotation2D:
         if modulus is not None:
             return NotImplemented
         t = as_real(t, "t").astype(self._z.dtype, copy=False)
+        _finite(t, "t")
         a, tt, shape = broadcast_pair(self._z, t[..., None], 2, 1, ("rotations", "t"))
         return _wrap(_rk.so2_powf(a, tt).reshape(shape + (2,)))
 
@@ -228,6 +231,14 @@ class Rotation2D:
         from ._align import align_vectors_2d
 
         return align_vectors_2d(a, b, weights)
+
+
+def _finite(a: np.ndarray, name: str) -> None:
+    """Angles and exponents must be finite: a NaN angle is no rotation."""
+    if not np.isfinite(a).all():
+        bad = np.flatnonzero(~np.isfinite(a))[0] if a.ndim else None
+        at = name if bad is None else f"{name}[{bad}]"
+        raise ValueError(f"{at} must be finite, got {a.flat[0 if bad is None else bad]}")
 
 
 def _count(n, name: str) -> int:

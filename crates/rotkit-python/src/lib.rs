@@ -19,8 +19,22 @@ use pyo3::prelude::*;
 
 /// Sets the number of threads the batch kernels use (`n ≥ 1`).
 #[pyfunction]
-fn set_num_threads(n: usize) -> PyResult<()> {
-    rotkit::batch::set_num_threads(n).map_err(|e| errors::value_error("n", None, e))
+fn set_num_threads(n: &Bound<'_, PyAny>) -> PyResult<()> {
+    use pyo3::types::{PyBool, PyInt};
+    if n.is_instance_of::<PyBool>() || !n.is_instance_of::<PyInt>() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "n must be an int, got {}",
+            n.get_type().name()?
+        )));
+    }
+    let v: i64 = n.extract().unwrap_or(i64::MAX);
+    if v <= 0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "n must be a positive number of threads; got {v}"
+        )));
+    }
+    rotkit::batch::set_num_threads(usize::try_from(v).unwrap_or(usize::MAX).min(1024))
+        .map_err(|e| errors::value_error("n", None, e))
 }
 
 /// The number of threads the batch kernels use.
