@@ -112,6 +112,7 @@ class Case:
     impls: dict = field(default_factory=dict)
     big: bool = True  # timed at N = 10^6
     single: bool = True  # timed at N = 1
+    views: tuple = ()  # peers whose "result" is a view of the input: no work, so no target against them
 
 
 def check(case: Case, got, ref, dtype) -> bool:
@@ -152,7 +153,7 @@ def cases() -> list[Case]:
     C = []
 
     # from_quat ------------------------------------------------------------------
-    c = Case("from_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat())
+    c = Case("from_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat(), views=("numpy-quaternion",))
     c.impls["rotkit"] = lambda d: ((lambda q=d["q1"]: rk.Rotation.from_quat(q)), lambda r: r.as_quat())
     c.impls["scipy"] = lambda d: ((lambda q=d["q1"]: S.from_quat(q)), lambda r: r.as_quat())
     if nq:  # from_float_array is a view; numpy-quaternion does not normalize
@@ -164,7 +165,7 @@ def cases() -> list[Case]:
     C.append(c)
 
     # as_quat (the memory floor's simplest case) ------------------------------------
-    c = Case("as_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat())
+    c = Case("as_quat", "quat", (4, 4), lambda d: S.from_quat(d["q1"]).as_quat(), views=("numpy-quaternion",))
     c.impls["rotkit"] = lambda d: ((lambda r=rk.Rotation.from_quat(d["q1"]): r.as_quat()), lambda x: x)
     c.impls["scipy"] = lambda d: ((lambda r=S.from_quat(d["q1"]): r.as_quat()), lambda x: x)
     if nq:

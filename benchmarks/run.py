@@ -148,6 +148,8 @@ def table(results: dict) -> list[str]:
                     s = f"{v:.3g} ±{t.spread * 50:.0f}%"
                     if lib != "rotkit" and not isinstance(rk_t, str):
                         s += f" (**{t.median / rk_t.median:.3g}×**)"
+                    if lib in case.views:
+                        s += " view"
                     cells.append(s)
             unit = "µs/call" if n == 1 else "ns/elem"
             lines.append(f"| {case.name} | {'1' if n == 1 else '10⁶'} | {unit} | " + " | ".join(cells) + " |")
@@ -157,7 +159,8 @@ def table(results: dict) -> list[str]:
 # ------------------------------------------------------------------------------ extras
 def floor_section(res: dict, min_time, repeat) -> list[str]:
     """Each memory-bound op against copy_floor moving the same bytes (float64, N = 10⁶)."""
-    lines = ["| op | numbers read, written per element | rotkit ns/elem | floor ns/elem | rotkit / floor |", "|---|---|---|---|---|"]
+    lines = ["| op | numbers read, written per element | rotkit ns/elem | floor ns/elem | rotkit / floor | ≤ 2× |",
+             "|---|---|---|---|---|---|"]
     for case in peers.cases():
         t = res.get((case.name, "rotkit"))
         if case.memory_bound is None or t is None or isinstance(t, str):
@@ -166,13 +169,13 @@ def floor_section(res: dict, min_time, repeat) -> list[str]:
         src = np.random.default_rng(1).standard_normal((BIG, a))
         fl = measure(lambda: _rk.copy_floor(src, b), min_time=min_time, repeat=repeat)
         lines.append(f"| {case.name} | {a}, {b} | {t.median / BIG * 1e9:.2f} | {fl.median / BIG * 1e9:.2f} | "
-                     f"**{t.median / fl.median:.2f}** |")
+                     f"**{t.median / fl.median:.2f}** | {'met' if t.median <= 2 * fl.median else 'NOT met'} |")
         print(f"  floor {case.name}: {t.median / fl.median:.2f}× of {fl.median / BIG * 1e9:.2f} ns", flush=True)
     return lines
 
 
 def f32_section(min_time, repeat) -> list[str]:
-    lines = ["| op | float64 ns/elem | float32 ns/elem | f64 / f32 |", "|---|---|---|---|"]
+    lines = ["| op | float64 ns/elem | float32 ns/elem | f64 / f32 | ≥ 1.5× |", "|---|---|---|---|---|"]
     out = {}
     for dt in (np.float64, np.float32):
         out[dt] = run_cases(BIG, dt, min_time, repeat, only={"compose R1*R2", "apply N×N"})
@@ -181,7 +184,8 @@ def f32_section(min_time, repeat) -> list[str]:
         if isinstance(t64, str) or isinstance(t32, str):
             lines.append(f"| {name} | {t64} | {t32} | |")
             continue
-        lines.append(f"| {name} | {t64.median / BIG * 1e9:.2f} | {t32.median / BIG * 1e9:.2f} | **{t64.median / t32.median:.2f}** |")
+        lines.append(f"| {name} | {t64.median / BIG * 1e9:.2f} | {t32.median / BIG * 1e9:.2f} | **{t64.median / t32.median:.2f}** | "
+                     f"{'met' if t64.median >= 1.5 * t32.median else 'NOT met'} |")
     # The result dtype really is float32 (computed in float32, not cast afterwards).
     d = inputs(4, np.float32)
     a, b = rk.Rotation.from_quat(d["q1"]), rk.Rotation.from_quat(d["q2"])
@@ -193,7 +197,7 @@ COMPUTE_BOUND = ["from_euler ZYX", "as_euler ZYX", "from_matrix", "from_rotvec",
 
 
 def threads_section(min_time, repeat) -> list[str]:
-    lines = ["| op | 1 thread ns/elem | 2 threads ns/elem | speed-up |", "|---|---|---|---|"]
+    lines = ["| op | 1 thread ns/elem | 2 threads ns/elem | speed-up | ≥ 1.6× |", "|---|---|---|---|---|"]
     saved = rk.get_num_threads()
     d = inputs(BIG, np.float64)
     try:
@@ -206,7 +210,8 @@ def threads_section(min_time, repeat) -> list[str]:
                 rk.set_num_threads(k)
                 ts[k] = measure(fn, min_time=min_time, repeat=repeat)
             lines.append(f"| {case.name} | {ts[1].median / BIG * 1e9:.1f} | {ts[2].median / BIG * 1e9:.1f} | "
-                         f"**{ts[1].median / ts[2].median:.2f}×** |")
+                         f"**{ts[1].median / ts[2].median:.2f}×** | "
+                         f"{'met' if ts[1].median >= 1.6 * ts[2].median else 'NOT met'} |")
             print(f"  threads {case.name}: {ts[1].median / ts[2].median:.2f}×", flush=True)
     finally:
         rk.set_num_threads(saved)
@@ -315,7 +320,8 @@ def targets(results: dict) -> list[str]:
         if t is None or isinstance(t, str):
             continue
         s = big.get((case.name, "scipy"))
-        peer_ts = {lib: big[case.name, lib] for lib in PEERS[1:] if not isinstance(big.get((case.name, lib), "x"), str)}
+        peer_ts = {lib: big[case.name, lib] for lib in PEERS[1:]
+                   if lib not in case.views and not isinstance(big.get((case.name, lib), "x"), str)}
         best = min(peer_ts.items(), key=lambda kv: kv[1].median) if peer_ts else None
         msgs = []
         if s is not None and not isinstance(s, str):
@@ -324,6 +330,9 @@ def targets(results: dict) -> list[str]:
         if best:
             r = best[1].median / t.median
             msgs.append(f"{r:.2f}× best peer {best[0]} ({'met' if r >= 1 else 'NOT met'})")
+        if case.views:
+            msgs.append(f"{', '.join(case.views)} only makes a view here (no copy, no normalization): "
+                        "the target is the floor below")
         out.append(f"- N = 10⁶ {case.name}: " + "; ".join(msgs))
     for case in peers.cases():
         t = one.get((case.name, "rotkit"))
