@@ -64,7 +64,7 @@ class Rotation2D:
     --------
     >>> import rotkit as rk
     >>> r = rk.Rotation2D.from_angle(30, degrees=True)
-    >>> r.apply(2 - 2j)
+    >>> print(r.apply(2 - 2j))
     (2.732050807568877-0.7320508075688775j)
     """
 
