@@ -103,7 +103,6 @@ fn align_davenport<T: Real>(
 ) -> Result<Alignment<T>> {
     let n = a.len();
     let mut m = [[T::zero(); 3]; 3]; // B = Σ w a bᵀ
-    let mut sq = T::zero();
     let mut wsum = T::zero();
     for i in 0..n {
         let w = wt(i);
@@ -113,7 +112,6 @@ fn align_davenport<T: Real>(
                 m[r][c] = m[r][c] + w * a[i][r] * b[i][c];
             }
         }
-        sq = sq + w * (dot3(a[i], a[i]) + dot3(b[i], b[i]));
     }
     let tr = m[0][0] + m[1][1] + m[2][2];
     let z = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]];
@@ -143,8 +141,16 @@ fn align_davenport<T: Real>(
     }
     let q = Quaternion::from_wxyz([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
     let rotation = UnitQuaternion::try_new(q)?;
-    let ssd = sq - T::c(2.0) * lam[3];
-    let rssd = ssd.max(T::zero()).sqrt();
+    // The residual summed directly, not as `Σ w(|a|² + |b|²) − 2λ_max` (scipy's form):
+    // that difference cancels to ~eps·Σ w(|a|² + |b|²) and, under the square root,
+    // leaves ~1e-8 of noise where the true rssd is 0 (noiseless data).
+    let mut ssd = T::zero();
+    for i in 0..n {
+        let e = rotation.rotate(b[i]);
+        let d = [a[i][0] - e[0], a[i][1] - e[1], a[i][2] - e[2]];
+        ssd = ssd + wt(i) * dot3(d, d);
+    }
+    let rssd = ssd.sqrt();
     let sensitivity = if want_sensitivity {
         let zeta = (s1 + s2) * (s2 + s3) * (s3 + s1);
         let kappa = s1 * s2 + s2 * s3 + s3 * s1;
