@@ -132,10 +132,13 @@ def planar_pairs(draw):
 def test_align_vectors_matches_scipy_in_the_plane(abw):
     a, b, w, _, _ = abw
     assume(len(a) >= 2)
+    # In 3D a half turn about an in-plane axis acts on the plane as a reflection, so
+    # scipy's optimum leaves the plane when the best planar orthogonal map is a
+    # reflection (det B < 0); compare where it is a rotation, well conditioned.
+    b2 = (w[:, None] * a).T @ b
+    assume(np.linalg.det(b2) > 1e-3 * np.sum(b2**2))
     z = np.zeros((len(a), 1))
     a3, b3 = np.hstack([a, z]), np.hstack([b, z])
-    s = np.linalg.svd((w[:, None] * a3).T @ b3, compute_uv=False)
-    assume(s[1] > 1e-3 * s[0])
     r, rssd = rk.Rotation2D.align_vectors(a, b, weights=w)
     r3, rssd3 = SR.align_vectors(a3, b3, weights=w)
     rv = r3.as_rotvec()
