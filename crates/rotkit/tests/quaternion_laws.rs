@@ -1,5 +1,6 @@
 //! Laws of the quaternion algebra (the notes §7–§9), as property tests over random
-//! quaternions from 1e-150 to 1e150 in f64 (1e-15 to 1e15 in f32).
+//! quaternions from 1e-150 to 1e150 in f64 (1e-15 to 1e15 in f32), so that products
+//! of two stay finite, and from 1e-300 to 1e300 (1e-30 to 1e30) for laws of one.
 //!
 //! One body covers f32 and f64 through `quaternion_laws!` (glam style); tolerances are
 //! a small multiple of the type's epsilon times the size of the exact result.
@@ -69,7 +70,7 @@ macro_rules! quaternion_laws {
             }
 
             #[test]
-            fn norm_does_not_overflow_or_underflow(q in any_quat::<T>()) {
+            fn norm_does_not_overflow_or_underflow(q in wide_quat::<T>()) {
                 // Against a scaled f64 computation of the same components.
                 let exact = qnorm(q);
                 let n = f(q.norm());
@@ -77,7 +78,7 @@ macro_rules! quaternion_laws {
             }
 
             #[test]
-            fn quaternion_times_inverse_is_one(q in any_quat::<T>()) {
+            fn quaternion_times_inverse_is_one(q in wide_quat::<T>()) {
                 let inv = q.try_inverse().unwrap();
                 prop_assert_rel!(q * inv, Quaternion::one(), 16.0, 1.0, T);
                 prop_assert_rel!(inv * q, Quaternion::one(), 16.0, 1.0, T);
@@ -147,7 +148,7 @@ macro_rules! quaternion_laws {
             }
 
             #[test]
-            fn exp_of_log_is_the_identity(q in any_quat::<T>()) {
+            fn exp_of_log_is_the_identity(q in wide_quat::<T>()) {
                 // The error of e^{ln|q|} grows with |ln|q||: ln|q| is only known to eps·|ln|q||.
                 let ln = qnorm(q).ln().abs();
                 prop_assert_rel!(q.log().exp(), q, 16.0 * (1.0 + ln), qnorm(q), T);
@@ -225,7 +226,7 @@ macro_rules! quaternion_laws {
             }
 
             #[test]
-            fn normalize_gives_unit_norm_at_any_scale(q in any_quat::<T>()) {
+            fn normalize_gives_unit_norm_at_any_scale(q in wide_quat::<T>()) {
                 let u = q.try_normalize().unwrap();
                 prop_assert!((qnorm(u) - 1.0).abs() <= 4.0 * eps::<T>());
                 // Same direction: u |q| = q.

@@ -213,6 +213,14 @@ pub fn any_quat<T: Real>() -> impl Strategy<Value = Quaternion<T>> {
     scaled_quat::<T>().prop_map(|(q, _)| q)
 }
 
+/// A quaternion of magnitude 10^±(2 emax) (1e±300 in f64, 1e±30 in f32): its squared
+/// components overflow or underflow, for laws of a single quaternion (norm, inverse,
+/// normalize, log) that must not square naively.
+pub fn wide_quat<T: Real>() -> impl Strategy<Value = Quaternion<T>> {
+    let e = 2 * emax::<T>();
+    (direction4(), -e..=e).prop_map(|(d, e)| quat(d.map(|x| x * 10f64.powi(e))))
+}
+
 /// A quaternion of moderate size (|q| in [0.25, 2]), for laws whose error grows with ln|q|.
 pub fn moderate_quat<T: Real>() -> impl Strategy<Value = Quaternion<T>> {
     direction4().prop_map(quat)
