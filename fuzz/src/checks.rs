@@ -316,3 +316,35 @@ pub fn check_so2<T: F>(data: &[u8]) {
         assert!(unit_err(&[c.re, c.im]) <= 4.0, "from_angle {t:?} -> {c:?}");
     }
 }
+
+/// Davenport angles: arbitrary axes are validated (finite, non-zero, neighbours
+/// orthogonal) without panicking; for a valid frame (rows of a rotation matrix, the
+/// last axis at any angle λ to the first in the plane orthogonal to the middle one)
+/// angles of any rotation are finite and reproduce it.
+pub fn check_davenport<T: F>(data: &[u8]) {
+    use rotkit::euler::{davenport_axes, davenport_to_rotation, rotation_to_davenport};
+    let mut r = Reader::new(data);
+    let raw: [T; 9] = arr(&mut r);
+    let _ = davenport_axes(&[[raw[0], raw[1], raw[2]], [raw[3], raw[4], raw[5]], [raw[6], raw[7], raw[8]]]);
+    let intrinsic = r.byte() % 2 == 1;
+    let (Some(frame), Some(u)) = (some_rotation::<T>(&mut r), some_rotation::<T>(&mut r)) else { return };
+    let lam = T::read(&mut r);
+    if !lam.is_finite() || lam.abs() > T::c(10.0) {
+        return;
+    }
+    let m = frame.to_matrix();
+    let col = |j: usize| [m[0][j], m[1][j], m[2][j]];
+    let (c, s) = (lam.cos(), lam.sin());
+    let n3 = [c * m[0][0] + s * m[0][2], c * m[1][0] + s * m[1][2], c * m[2][0] + s * m[2][2]];
+    let Ok(axes) = davenport_axes(&[col(0), col(1), n3]) else {
+        panic!("a rotation frame {frame:?} was rejected as Davenport axes")
+    };
+    let (ang, _) = rotation_to_davenport(u, &axes, intrinsic);
+    assert!(finite(&ang), "davenport angles of {u:?}: {ang:?}");
+    // Only rotations reachable with these axes come back: λ = 0 or π is a 2-axis set.
+    if (s.abs().f()) > 1e-2 {
+        let back = davenport_to_rotation(&axes, intrinsic, &ang);
+        let d = rot_dist(u, back) / T::eps().f();
+        assert!(d <= 64.0, "davenport round trip of {u:?} (λ = {lam:?}) is {d} eps off");
+    }
+}

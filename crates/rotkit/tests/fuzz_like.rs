@@ -142,3 +142,8 @@ fn euler_round_trip_near_proper_lock_at_pi() {
     let d = (back - q).norm().min((back + q).norm());
     assert!(d <= 4.0 * f64::EPSILON, "zxz angles {ang:?} give {back:?}, {} eps from {q:?}", d / f64::EPSILON);
 }
+
+#[test]
+fn fuzz_like_davenport() {
+    run(10, 20, false, check_davenport::<f64>, check_davenport::<f32>);
+}
