@@ -62,3 +62,27 @@ def test_accuracy_reference_sees_scipys_gimbal_lock_loss(cells):
     """The oracle can fail a library: scipy's as_euler near the lock (its 1e-7 lock band
     zeroes the third angle) is far above rounding here, as issue 7 measured."""
     assert cells[("euler round trip", "gimbal lock")].stats("scipy", "f64")[0] > 1e3
+
+
+@pytest.mark.parametrize("seq", accuracy.SEQS)
+def test_accuracy_euler_round_trip_just_off_the_lock(seq):
+    """Middle angles 0.5e-15..3e-15 from the lock, where the band that zeroes the third
+    angle used to be 8 eps wide and the round trip lost up to 9 eps (fuzz_like found it)."""
+    import mpmath as mp
+    import numpy as np
+
+    import rotkit as rk
+
+    proper = seq[0].lower() == seq[2].lower()
+    rows = []
+    for d in (5e-16, 1e-15, 1.5e-15, 2e-15, 3e-15):
+        for lock in ((0.0, np.pi) if proper else (np.pi / 2, -np.pi / 2)):
+            mid = lock + d if lock <= 0 or (proper and lock == 0) else lock - d
+            rows.append([2.5, mid, -1.0])
+    angles = np.array(rows)
+    q = np.array([[float(c) for c in accuracy.m_from_euler(seq, [mp.mpf(a) for a in row])] for row in angles])
+    r = rk.Rotation.from_quat(q[:, [1, 2, 3, 0]])
+    back = rk.Rotation.from_euler(seq, r.as_euler(seq, suppress_warnings=True)).as_quat()[:, [3, 0, 1, 2]]
+    stored = r.as_quat()[:, [3, 0, 1, 2]]
+    errs = [accuracy.err_quat(back[i], accuracy.m_normalize(accuracy.mpv(stored[i])), accuracy.EPS["f64"]) for i in range(len(q))]
+    assert max(errs) <= 4.0, f"{seq}: round trip {max(errs):.3g} eps at middle angles {angles[int(np.argmax(errs)), 1]!r}"
