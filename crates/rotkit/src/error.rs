@@ -12,7 +12,7 @@ pub enum Error {
     #[error("{what} has a non-finite component (NaN or inf); expected finite values")]
     NonFinite { what: &'static str },
     /// A matrix with determinant <= 0 given as a rotation.
-    #[error("matrix is not a rotation: determinant {det:.6e} <= 0 (a reflection or singular matrix)")]
+    #[error("matrix is not a rotation: determinant {det:.6e} is not positive beyond rounding (a reflection or a singular matrix)")]
     NotProperRotation { det: f64 },
     /// A matrix too far from orthogonal for the operation.
     #[error("matrix is not orthogonal: |M^T M - I| = {residual:.3e} exceeds {tol:.1e}")]
