@@ -15,6 +15,10 @@ macro_rules! dispatch {
 }
 
 type Out<'py> = PyResult<Bound<'py, PyAny>>;
+/// Reduced rotations and the indices into `left` and `right`.
+type Reduced<'py> = PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)>;
+/// Rotation, rssd and (optionally) sensitivity.
+type AlignOut<'py> = PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>)>;
 
 fn column<'py, T: Float>(arg: &str, a: &Bound<'py, PyAny>) -> PyResult<numpy::PyReadonlyArray2<'py, T>> {
     input::<T>(arg, a, 1)
@@ -53,13 +57,13 @@ fn so3_reduce<'py>(
     p: &Bound<'py, PyAny>,
     left: Option<&Bound<'py, PyAny>>,
     right: Option<&Bound<'py, PyAny>>,
-) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
+) -> Reduced<'py> {
     fn imp<'py, T: Float>(
         py: Python<'py>,
         p: &Bound<'py, PyAny>,
         l: Option<&Bound<'py, PyAny>>,
         r: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
+    ) -> Reduced<'py> {
         let pa = input::<T>("rotations", p, 4)?;
         let la = l.map(|l| input::<T>("left", l, 4)).transpose()?;
         let ra = r.map(|r| input::<T>("right", r, 4)).transpose()?;
@@ -89,14 +93,14 @@ fn so3_align_vectors<'py>(
     b: &Bound<'py, PyAny>,
     weights: Option<&Bound<'py, PyAny>>,
     sensitivity: bool,
-) -> PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>)> {
+) -> AlignOut<'py> {
     fn imp<'py, T: Float>(
         py: Python<'py>,
         a: &Bound<'py, PyAny>,
         b: &Bound<'py, PyAny>,
         w: Option<&Bound<'py, PyAny>>,
         sens: bool,
-    ) -> PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>)> {
+    ) -> AlignOut<'py> {
         let aa = input::<T>("a", a, 3)?;
         let ba = input::<T>("b", b, 3)?;
         let wa = w.map(|w| column::<T>("weights", w)).transpose()?;

@@ -12,6 +12,8 @@ use num_complex::Complex;
 type Q<T> = [T; 4];
 type V<T> = [T; 3];
 type Fail = (usize, Error);
+/// A rotation `[x, y, z, w]`, the rssd, and the row-major sensitivity matrix if asked for.
+pub type Aligned<T> = (Q<T>, T, Option<[T; 9]>);
 
 fn unit<T: Real>(q: &[Q<T>]) -> Vec<UnitQuaternion<T>> {
     q.iter().map(|a| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))).collect()
@@ -25,7 +27,7 @@ fn o<T: Real>(u: UnitQuaternion<T>) -> Q<T> {
 /// A failure reports the group index.
 pub fn mean_xyzw<T: Real>(q: &[Q<T>], weights: Option<&[T]>, out: &mut [Q<T>]) -> Result<(), Fail> {
     let g = out.len();
-    if g == 0 || q.len() % g != 0 {
+    if g == 0 || !q.len().is_multiple_of(g) {
         return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", q.len()))));
     }
     let k = q.len() / g;
@@ -52,7 +54,7 @@ pub fn reduce_xyzw<T: Real>(p: &[Q<T>], left: &[Q<T>], right: &[Q<T>], out: &mut
 
 /// `align_vectors` on `[x, y, z]` rows: the rotation `[x, y, z, w]`, the rssd, and the
 /// sensitivity matrix (row-major) when asked for.
-pub fn align_xyzw<T: Real>(a: &[V<T>], b: &[V<T>], weights: Option<&[T]>, sensitivity: bool) -> Result<(Q<T>, T, Option<[T; 9]>), Error> {
+pub fn align_xyzw<T: Real>(a: &[V<T>], b: &[V<T>], weights: Option<&[T]>, sensitivity: bool) -> Result<Aligned<T>, Error> {
     let r = align_vectors(a, b, weights, sensitivity)?;
     Ok((o(r.rotation), r.rssd, r.sensitivity.map(|m| [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])))
 }
@@ -117,7 +119,7 @@ pub fn spline_derivative<T: Real>(times: &[T], c: &[[T; 9]], order: u8, t: &[T],
 /// Circular means of `out.len()` equal consecutive groups of 2D rotations.
 pub fn mean_so2<T: Real>(z: &[[T; 2]], weights: Option<&[T]>, out: &mut [[T; 2]]) -> Result<(), Fail> {
     let g = out.len();
-    if g == 0 || z.len() % g != 0 {
+    if g == 0 || !z.len().is_multiple_of(g) {
         return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", z.len()))));
     }
     let k = z.len() / g;

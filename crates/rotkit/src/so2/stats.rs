@@ -1,5 +1,7 @@
 //! Averaging and least-squares alignment of 2D rotations, in closed form.
 
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > y)` is deliberate: it is also true for NaN.
+
 use super::UnitComplex;
 use crate::{Error, Real, Result};
 use num_complex::Complex;

@@ -1,5 +1,7 @@
 //! Wahba's problem: the rotation that best maps one set of vectors onto another.
 
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
+
 use super::{cross, dot3, UnitQuaternion};
 use crate::linalg::sym_eig;
 use crate::scalar::norm3;
@@ -225,4 +227,46 @@ fn align_primary<T: Real>(a: &[[T; 3]], b: &[[T; 3]], p: usize, wt: &impl Fn(usi
         ssd = ssd + w * dot3(d, d);
     }
     Ok(Alignment { rotation, rssd: ssd.sqrt(), sensitivity: None })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rot<T: Real>() -> UnitQuaternion<T> {
+        UnitQuaternion::try_new(Quaternion::new(T::c(0.3), T::c(-0.5), T::c(0.7), T::c(0.2))).unwrap()
+    }
+
+    macro_rules! both_widths {
+        ($name:ident, $body:expr) => {
+            #[test]
+            fn $name() {
+                fn run<T: Real>(tol: f64) {
+                    $body(tol, core::marker::PhantomData::<T>);
+                }
+                run::<f64>(1e-14);
+                run::<f32>(1e-5);
+            }
+        };
+    }
+
+    both_widths!(noiseless_data_recovers_the_rotation, |tol: f64, _: core::marker::PhantomData<T>| {
+        let c = rot::<T>();
+        let b: Vec<[T; 3]> = [[1.0, 2.0, 3.0], [-1.0, 0.5, 0.0], [0.0, 0.0, -2.0]]
+            .iter()
+            .map(|v| v.map(T::c))
+            .collect();
+        let a: Vec<[T; 3]> = b.iter().map(|&v| c.rotate(v)).collect();
+        let r = align_vectors(&a, &b, None, true).unwrap();
+        assert!(r.rotation.angle_to(c).to_f64().unwrap() < tol);
+        assert!(r.rssd.to_f64().unwrap() < tol * 10.0);
+    });
+
+    #[test]
+    fn minimal_rotation_handles_opposite_vectors() {
+        let q = minimal_rotation([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]);
+        assert!((q.magnitude() - core::f64::consts::PI).abs() < 1e-15);
+        let v = q.rotate([-1.0, 0.0, 0.0]);
+        assert!((v[0] - 1.0).abs() < 1e-15 && v[1].abs() < 1e-15 && v[2].abs() < 1e-15);
+    }
 }

@@ -1,5 +1,7 @@
 //! The chordal L2 mean of rotations and the reduction by symmetry groups.
 
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
+
 use super::UnitQuaternion;
 use crate::linalg::sym_eig;
 use crate::{Error, Quaternion, Real, Result};
@@ -106,4 +108,33 @@ pub fn reduce<T: Real>(
         }
     }
     (ls[bi] * (p * rs[bj]), bi, bj)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_ignores_quaternion_signs_in_both_widths() {
+        fn run<T: Real>(tol: f64) {
+            let a = UnitQuaternion::from_axis_angle([T::zero(), T::one(), T::zero()], T::c(0.4));
+            let b = UnitQuaternion::from_axis_angle([T::one(), T::zero(), T::zero()], T::c(-0.2));
+            let m1 = chordal_mean(&[a, b], Some(&[T::one(), T::c(2.0)])).unwrap();
+            let nb = UnitQuaternion::new_unchecked(-b.quaternion());
+            let m2 = chordal_mean(&[a, nb], Some(&[T::one(), T::c(2.0)])).unwrap();
+            assert!(m1.angle_to(m2).to_f64().unwrap() < tol);
+        }
+        run::<f64>(1e-15);
+        run::<f32>(1e-6);
+    }
+
+    #[test]
+    fn mean_rejects_what_has_no_mean() {
+        let id = UnitQuaternion::<f64>::identity();
+        let half = UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], core::f64::consts::PI);
+        assert!(chordal_mean::<f64>(&[], None).is_err());
+        assert!(chordal_mean(&[id], Some(&[-1.0])).is_err());
+        assert!(chordal_mean(&[id], Some(&[0.0])).is_err());
+        assert!(chordal_mean(&[id, half], None).is_err());
+    }
 }

@@ -3,6 +3,8 @@
 //!
 //! Keyframes are rotations `q₀ … q_{N−1}` at strictly increasing times `t₀ < … < t_{N−1}`.
 
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
+
 use super::{cross, dot3, UnitQuaternion};
 use crate::{Error, Real, Result};
 
