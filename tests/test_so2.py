@@ -5,7 +5,7 @@ import pickle
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 import rotkit as rk
@@ -56,6 +56,9 @@ def test_power_scales_the_angle(a, t):
 @given(angles, angles, st.floats(0, 1))
 def test_slerp_moves_along_the_shorter_arc(a, b, t):
     d = (b - a + math.pi) % (2 * math.pi) - math.pi
+    # Within rounding of opposite rotations both arcs are equally short, and which one
+    # this reference arithmetic picks is itself decided by rounding.
+    assume(abs(abs(d) - math.pi) > 1e-9)
     got = R2.from_angle(a).slerp(R2.from_angle(b), t).as_complex()
     want = complex(math.cos(a + t * d), math.sin(a + t * d))
     assert abs(got - want) <= 64 * EPS
