@@ -197,7 +197,8 @@ COMPUTE_BOUND = ["from_euler ZYX", "as_euler ZYX", "from_matrix", "from_rotvec",
 
 
 def threads_section(min_time, repeat) -> list[str]:
-    lines = ["| op | 1 thread ns/elem | 2 threads ns/elem | speed-up | ≥ 1.6× |", "|---|---|---|---|---|"]
+    lines = ["| op | 1 thread ns/elem | 2 threads ns/elem | speed-up | ≥ 1.6× | CPUs the 2-thread run got |",
+             "|---|---|---|---|---|---|"]
     saved = rk.get_num_threads()
     d = inputs(BIG, np.float64)
     try:
@@ -208,14 +209,24 @@ def threads_section(min_time, repeat) -> list[str]:
             ts = {}
             for k in (1, 2):
                 rk.set_num_threads(k)
+                cpu0, wall0 = _cpu(), time.perf_counter()
                 ts[k] = measure(fn, min_time=min_time, repeat=repeat)
+                got = (_cpu() - cpu0) / (time.perf_counter() - wall0)
             lines.append(f"| {case.name} | {ts[1].median / BIG * 1e9:.1f} | {ts[2].median / BIG * 1e9:.1f} | "
                          f"**{ts[1].median / ts[2].median:.2f}×** | "
-                         f"{'met' if ts[1].median >= 1.6 * ts[2].median else 'NOT met'} |")
+                         f"{'met' if ts[1].median >= 1.6 * ts[2].median else 'NOT met'} | {got:.2f} |")
             print(f"  threads {case.name}: {ts[1].median / ts[2].median:.2f}×", flush=True)
     finally:
         rk.set_num_threads(saved)
     return lines
+
+
+def _cpu() -> float:
+    """CPU seconds of this process, all threads (rayon's workers included)."""
+    import resource
+
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
 
 
 def out_section(min_time, repeat) -> list[str]:
@@ -439,6 +450,10 @@ def main(argv=None) -> int:
         *f32,
         "",
         "## Threads (N = 10⁶, compute-bound ops)",
+        "",
+        "The last column is CPU time over wall time during the 2-thread measurement: near 2 the run had "
+        "both cores; near 1 other work held one core (the scheduler shares CPU between sessions), and no "
+        "speed-up could show. Judge the speed-up only where it is near 2.",
         "",
         *thr,
         "",
