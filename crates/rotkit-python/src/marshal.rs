@@ -187,9 +187,9 @@ impl<'py, T: Element> In<'py, T> {
         Ok(In { arr, n })
     }
 
-    /// The rows, unborrowed. Callers hold the GIL until they are done with them
-    /// (see the type's doc), which is why this is private to the small-input path.
-    fn rows<const K: usize>(&self) -> &[[T; K]] {
+    /// The rows, unborrowed: only for inputs below [`DETACH_MIN`], with the GIL held
+    /// until the caller is done with them (see the type's doc).
+    pub(crate) fn rows<const K: usize>(&self) -> &[[T; K]] {
         // SAFETY: C-contiguous and aligned (checked in `new`); the GIL is held for the
         // lifetime of the slice by every caller, so nothing writes the array meanwhile.
         let s = unsafe { self.arr.as_slice() }.expect("contiguity was checked in In::new");
@@ -204,7 +204,7 @@ impl<'py, T: Element> In<'py, T> {
 
 /// The rows of an array that [`output`] has just made. Nothing else can refer to it
 /// yet, so no borrow needs registering.
-fn fresh_rows<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArray2<T>>) -> &'a mut [[T; K]] {
+pub(crate) fn fresh_rows<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArray2<T>>) -> &'a mut [[T; K]] {
     // SAFETY: `out` was allocated by this crate a moment ago, C-contiguous and aligned,
     // and has not been handed to Python: this is the only reference to its data.
     let s = unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous");
