@@ -204,6 +204,7 @@ impl<'py, T: Element> In<'py, T> {
 
 /// The rows of an array that [`output`] has just made. Nothing else can refer to it
 /// yet, so no borrow needs registering.
+#[allow(clippy::mut_from_ref)] // sound: see SAFETY below; the array is private to this call
 pub(crate) fn fresh_rows<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArray2<T>>) -> &'a mut [[T; K]] {
     // SAFETY: `out` was allocated by this crate a moment ago, C-contiguous and aligned,
     // and has not been handed to Python: this is the only reference to its data.

@@ -170,7 +170,9 @@ fn elementary<T: Real>(axis: usize, angle: T) -> Quaternion<T> {
 fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, sign: T) -> ([T; 3], bool) {
     let pi = T::PI();
     let two = T::c(2.0);
-    let mid = two * c.hypot(d).atan2(a.hypot(b));
+    // |a|, |b|, |c|, |d| ≤ 2 for a unit quaternion, so the plain square roots cannot
+    // overflow, and they vectorize where `hypot` is a libm call.
+    let mid = two * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
     let half_sum = b.atan2(a);
     let half_diff = d.atan2(c);
     // Never below the `exact` threshold: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a

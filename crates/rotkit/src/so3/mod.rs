@@ -142,7 +142,12 @@ impl<T: Real> Mul for UnitQuaternion<T> {
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
         let q = self.0 * rhs.0;
-        Self(q * (T::one() / q.norm()))
+        // Keep the unit norm from drifting in long chains (`r = r * s * r`, scipy's
+        // multiplication-stability test). The product of unit quaternions has
+        // |q|² = 1 + δ with δ of a few ulps, and one Newton step for 1/√(|q|²),
+        // (3 − |q|²)/2, brings it to 1 − O(δ²): exact to rounding, with no square
+        // root, division or branch, so the batch loop still vectorizes.
+        Self(q * ((T::c(3.0) - q.norm2()) * T::c(0.5)))
     }
 }
 
