@@ -50,13 +50,14 @@ def _batch_shape(num, shape) -> tuple:
 
 
 def _broadcast(sa: tuple, sb: tuple, message: str) -> tuple:
-    """``np.broadcast_shapes(sa, sb)``, or ValueError with ``message`` (which scipy's tests match)."""
+    """``np.broadcast_shapes(sa, sb)``, or ValueError with ``message.format(sa, sb)``
+    (which scipy's tests match); the message is only formatted on failure."""
     if sa == sb:
         return sa
     try:
         return np.broadcast_shapes(sa, sb)
     except ValueError:
-        raise ValueError(message) from None
+        raise ValueError(message.format(sa, sb)) from None
 
 
 def _num(num, name: str) -> int:
@@ -316,13 +317,13 @@ class Rotation:
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
-        check_finite(v, "vectors")  # a NaN would come out as a silent NaN vector
+        # (a NaN or inf vector is rejected by the kernel, before it writes anything)
         q = self._quat
         if v.dtype != q.dtype:
             dt = common_dtype(q, v)
             q, v = q.astype(dt, copy=False), v.astype(dt, copy=False)
         sq, sv = q.shape[:-1], v.shape[:-1]
-        _broadcast(sq, sv, f"Cannot broadcast {sq} rotations to {sv} vectors: `vectors` must have batch "
+        _broadcast(sq, sv, "Cannot broadcast {} rotations to {} vectors: `vectors` must have batch "
                    "shape () or one that broadcasts with the rotations'.")
         a, b, shape = broadcast_pair(q, v, 4, 3, ("rotations", "vectors"))
         if out is None:
@@ -336,17 +337,25 @@ class Rotation:
         if not isinstance(other, Rotation):
             return NotImplemented
         a, b = self._quat, other._quat
+        if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
+            # One rotation each: the common case in control loops, kept to one call.
+            r = object.__new__(Rotation)
+            r._quat = _rk.so3_compose(a, b)[0]
+            return r
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
         sa, sb = a.shape[:-1], b.shape[:-1]
-        _broadcast(sa, sb, f"Cannot broadcast {sa} rotations in first to {sb} rotations in second object.")
+        if sa != sb:
+            _broadcast(sa, sb, "Cannot broadcast {} rotations in first to {} rotations in second object.")
         fa, fb, shape = broadcast_pair(a, b, 4, 4, ("self", "other"))
         return _wrap(_rk.so3_compose(fa, fb).reshape(shape + (4,)))
 
     def inv(self) -> "Rotation":
         """The inverse rotations."""
         q = self._quat
-        return _wrap(_rk.so3_inverse(flat(q, 4)).reshape(q.shape))
+        r = object.__new__(Rotation)
+        r._quat = _rk.so3_inverse(q).reshape(q.shape)
+        return r
 
     def __pow__(self, n, modulus=None) -> "Rotation":
         """``R ** n``: the rotation about the same axis by ``n`` times its angle in [0, π].
@@ -406,8 +415,8 @@ class Rotation:
         elif degrees:
             atol = np.deg2rad(atol)
         sa, sb = self._quat.shape[:-1], other._quat.shape[:-1]
-        _broadcast(sa, sb, f"Expected broadcastable shapes in both rotations, got {sa} rotations in first "
-                   f"and {sb} rotations in second object.")
+        _broadcast(sa, sb, "Expected broadcastable shapes in both rotations, got {} rotations in first "
+                   "and {} rotations in second object.")
         return (other * self.inv()).magnitude() < atol
 
     def slerp(self, other: "Rotation", t) -> "Rotation":

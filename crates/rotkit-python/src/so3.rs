@@ -1,6 +1,6 @@
 //! Bindings of `rotkit::batch::so3`: 3D rotations as `[x, y, z, w]` rows.
 
-use crate::errors::value_error;
+use crate::errors::{batch_error, value_error};
 use crate::marshal::{
     binary, broadcast_len, input, is_f32, output, output_given, rows, rows_mut, run, try_unary, unary, Float,
 };
@@ -105,8 +105,10 @@ fn so3_apply<'py>(
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let Some(out) = out else {
-            return Ok(binary::<T, 4, 3, 3>(py, ("rotations", q), ("vectors", v), |q, v, o| k::apply(q, v, inv, o))?
-                .into_any());
+            let mut res = Ok(());
+            let arr = binary::<T, 4, 3, 3>(py, ("rotations", q), ("vectors", v), |q, v, o| res = k::apply(q, v, inv, o))?;
+            res.map_err(|e| batch_error("vectors", e))?;
+            return Ok(arr.into_any());
         };
         let qa = input::<T>("rotations", q, 4)?;
         let va = input::<T>("vectors", v, 3)?;
@@ -114,7 +116,7 @@ fn so3_apply<'py>(
         let n = broadcast_len(("rotations", "vectors"), x.len(), y.len())?;
         let mut w = output_given::<T>("out", out, n, 3)?;
         let o = rows_mut::<T, 3>(&mut w);
-        run(py, n, || k::apply(x, y, inv, o));
+        run(py, n, || k::apply(x, y, inv, o)).map_err(|e| batch_error("vectors", e))?;
         Ok(out.clone())
     }
     if is_f32(q) {

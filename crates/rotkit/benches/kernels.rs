@@ -100,7 +100,7 @@ fn kernels(c: &mut Criterion) {
     group(c, "apply", |n| {
         let mut out = vec![[0.0; 3]; n];
         Box::new(move || {
-            batch::so3::apply(black_box(&inp.rot[..n]), black_box(&inp.vectors[..n]), false, &mut out);
+            batch::so3::apply(black_box(&inp.rot[..n]), black_box(&inp.vectors[..n]), false, &mut out).unwrap();
             black_box(&out);
         })
     });

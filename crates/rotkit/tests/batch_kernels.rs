@@ -78,11 +78,11 @@ macro_rules! batch_laws {
                 batch::so3::compose(&a, &b, &mut q);
                 assert!((0..n).all(|i| q[i] == (rot(&a[i]) * rot(&b[i])).quaternion().to_xyzw()), "compose, n = {n}");
                 let mut w = vec![[T::zero(); 3]; n];
-                batch::so3::apply(&a, &v, false, &mut w);
+                batch::so3::apply(&a, &v, false, &mut w).unwrap();
                 assert!((0..n).all(|i| w[i] == rot(&a[i]).rotate(v[i])), "apply, n = {n}");
-                batch::so3::apply(&a, &v, true, &mut w);
+                batch::so3::apply(&a, &v, true, &mut w).unwrap();
                 assert!((0..n).all(|i| w[i] == rot(&a[i]).inverse_rotate(v[i])), "apply inverse, n = {n}");
-                batch::so3::apply(&a[..1], &v, false, &mut w);
+                batch::so3::apply(&a[..1], &v, false, &mut w).unwrap();
                 assert!((0..n).all(|i| w[i] == rot(&a[0]).rotate(v[i])), "apply broadcast, n = {n}");
             }
         }
@@ -199,4 +199,15 @@ mod with_f32 {
 
 mod with_f64 {
     batch_laws!(f64);
+}
+
+/// Regression: a NaN vector used to come out of `apply` as a NaN "result".
+#[test]
+fn apply_rejects_non_finite_vectors_before_writing() {
+    let q = [[0.0, 0.0, 0.0, 1.0_f64]];
+    let v = [[1.0, 2.0, 3.0], [f64::NAN, 0.0, 0.0], [f64::INFINITY, 0.0, 0.0]];
+    let mut out = [[7.0; 3]; 3];
+    let err = batch::so3::apply(&q, &v, false, &mut out).unwrap_err();
+    assert_eq!(err.0, 1);
+    assert_eq!(out, [[7.0; 3]; 3], "nothing is written on failure");
 }

@@ -58,12 +58,19 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 }
 
 /// Vectors turned by the rotations (or by their inverses), broadcasting length 1.
-pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) {
+/// Errors, before writing anything, at the first vector with a NaN or inf: turning it
+/// would give a NaN vector that looks like a result.
+pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
+    // A separate read-only pass: cheap next to the rotation, and it vectorizes.
+    if let Some(i) = v.iter().position(|v| !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite())) {
+        return Err((i, Error::NonFinite { what: "vector" }));
+    }
     if inverse {
         zip_map(q, v, out, |a, v| r(a).inverse_rotate(*v));
     } else {
         zip_map(q, v, out, |a, v| r(a).rotate(*v));
     }
+    Ok(())
 }
 
 /// Rotation matrices.
