@@ -100,7 +100,7 @@ class Rotation:
         q = as_real(quat, "quat")
         last_dim(q, 4, "quat", "quaternions")
         if normalize:
-            self._quat = _rk.so3_from_quat(flat(q, 4), bool(scalar_first)).reshape(q.shape)
+            self._quat = _rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape)
         else:
             q = q[..., [1, 2, 3, 0]] if scalar_first else q
             self._quat = np.array(q, copy=True)
@@ -113,7 +113,7 @@ class Rotation:
         q = as_real(quat, "quat")
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
-        return _wrap(_rk.so3_from_quat(flat(q, 4), bool(scalar_first)).reshape(q.shape))
+        return _wrap(_rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape))
 
     @staticmethod
     def from_matrix(matrix, *, assume_valid: bool = False) -> "Rotation":
@@ -136,7 +136,7 @@ class Rotation:
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
         check_finite(v, "rotvec")
-        return _wrap(_rk.so3_from_rotvec(flat(v, 3)).reshape(v.shape[:-1] + (4,)))
+        return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
     def from_mrp(mrp) -> "Rotation":
@@ -145,7 +145,7 @@ class Rotation:
         if p.ndim == 0 or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
         check_finite(p, "mrp")
-        return _wrap(_rk.so3_from_mrp(flat(p, 3)).reshape(p.shape[:-1] + (4,)))
+        return _wrap(_rk.so3_from_mrp(p).reshape(p.shape[:-1] + (4,)))
 
     @staticmethod
     def from_euler(seq: str, angles, degrees: bool = False) -> "Rotation":
@@ -253,14 +253,14 @@ class Rotation:
         q = self._quat
         if not canonical and not scalar_first:
             return q.copy()
-        return _rk.so3_to_quat(flat(q, 4), bool(canonical), bool(scalar_first)).reshape(q.shape)
+        return _rk.so3_to_quat(q, bool(canonical), bool(scalar_first)).reshape(q.shape)
 
     def as_matrix(self, out=None) -> np.ndarray:
         """Rotation matrices, shape ``(..., 3, 3)``, into ``out`` if given (same shape and dtype,
         C-contiguous), which avoids allocating for large batches."""
         q = self._quat
         if out is None:
-            return _rk.so3_to_matrix(flat(q, 4)).reshape(q.shape[:-1] + (3, 3))
+            return _rk.so3_to_matrix(q).reshape(q.shape[:-1] + (3, 3))
         _check_out(out, q.shape[:-1] + (3, 3), q.dtype)
         _rk.so3_to_matrix(flat(q, 4), out.reshape(-1, 9))
         return out
@@ -268,12 +268,12 @@ class Rotation:
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors, shape ``(..., 3)``, with angle in [0, π]."""
         q = self._quat
-        return angles_out(_rk.so3_to_rotvec(flat(q, 4)).reshape(q.shape[:-1] + (3,)), degrees)
+        return angles_out(_rk.so3_to_rotvec(q).reshape(q.shape[:-1] + (3,)), degrees)
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues parameters, shape ``(..., 3)``, of norm ≤ 1."""
         q = self._quat
-        return _rk.so3_to_mrp(flat(q, 4)).reshape(q.shape[:-1] + (3,))
+        return _rk.so3_to_mrp(q).reshape(q.shape[:-1] + (3,))
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
         """Euler angles for a 3-axis ``seq``, shape ``(..., 3)``, by Bernardes & Viollet (2022).
@@ -314,6 +314,10 @@ class Rotation:
         """Turn vectors, shape ``(..., 3)``, by the rotations (``q v q*``), or by their
         inverses. One rotation with N vectors, N with N, or N with one. ``out`` is
         an optional preallocated result array."""
+        q = self._quat
+        if out is None and q.ndim == 1 and type(vectors) is np.ndarray and vectors.shape == (3,) and vectors.dtype is q.dtype:
+            # One rotation, one vector: straight to the kernel (which checks finiteness).
+            return _rk.so3_apply(q, vectors, bool(inverse))[0]
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
@@ -381,17 +385,17 @@ class Rotation:
         if not np.isfinite(tn):
             raise ValueError(f"the exponent n must be finite, got {tn}")
         if tn == -1:
-            return _wrap(_rk.so3_inverse(flat(q, 4)).reshape(q.shape))
+            return _wrap(_rk.so3_inverse(q).reshape(q.shape))
         if tn == 1:
             return _wrap(q.copy())
         if tn == 0:
             return _wrap(np.broadcast_to(np.array([0, 0, 0, 1], dtype=q.dtype), q.shape).copy())
-        return _wrap(_rk.so3_powf(flat(q, 4), t.reshape(1, 1)).reshape(q.shape))
+        return _wrap(_rk.so3_powf(q, t.reshape(1, 1)).reshape(q.shape))
 
     def magnitude(self) -> np.ndarray:
         """Rotation angles in [0, π], ``2·atan2(|v|, |w|)``."""
         q = self._quat
-        m = _rk.so3_magnitude(flat(q, 4)).reshape(q.shape[:-1])
+        m = _rk.so3_magnitude(q).reshape(q.shape[:-1])
         return m[()] if m.ndim == 0 else m
 
     def angle_to(self, other: "Rotation") -> np.ndarray:
