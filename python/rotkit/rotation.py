@@ -135,7 +135,6 @@ class Rotation:
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
-        check_finite(v, "rotvec")
         return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
@@ -144,7 +143,6 @@ class Rotation:
         p = as_real(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
-        check_finite(p, "mrp")
         return _wrap(_rk.so3_from_mrp(p).reshape(p.shape[:-1] + (4,)))
 
     @staticmethod
@@ -173,8 +171,7 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
-        check_finite(a, "angles")
-        out = _rk.so3_from_euler(seq, flat(a, n_axes))
+        out = _rk.so3_from_euler(seq, a)
         return _wrap(out.reshape(a.shape[:-1] + (4,)))
 
     @staticmethod
@@ -286,7 +283,7 @@ class Rotation:
         if n_axes != 3:
             raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
         q = self._quat
-        ang, locked = _rk.so3_to_euler(seq, flat(q, 4))
+        ang, locked = _rk.so3_to_euler(seq, q)
         _gimbal(locked, suppress_warnings)
         return angles_out(ang.reshape(q.shape[:-1] + (3,)), degrees)
 

@@ -31,13 +31,13 @@ fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResul
     })
 }
 fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
-    unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
+    try_unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
 }
 fn to_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
     unary::<T, 4, 3>(py, "quat", a, k::to_rotvec)
 }
 fn from_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
-    unary::<T, 3, 4>(py, "mrp", a, k::from_mrp)
+    try_unary::<T, 3, 4>(py, "mrp", a, k::from_mrp)
 }
 fn to_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
     unary::<T, 4, 3>(py, "quat", a, k::to_mrp)
@@ -163,16 +163,12 @@ fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
 #[pyfunction]
 fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
-        let arr = input::<T>("angles", a, s.len())?;
-        let flat = arr.as_slice().expect("checked contiguous");
-        let n = flat.len() / s.len();
-        let out = output::<T>(py, n, 4);
-        {
-            let mut w = out.readwrite();
-            let o = rows_mut::<T, 4>(&mut w);
-            run(py, n, || k::from_euler(&s, flat, o));
+        let f = |i: &[T], o: &mut [[T; 4]]| k::from_euler(&s, i, o);
+        match s.len() {
+            1 => try_unary::<T, 1, 4>(py, "angles", a, |i, o| f(i.as_flattened(), o)),
+            2 => try_unary::<T, 2, 4>(py, "angles", a, |i, o| f(i.as_flattened(), o)),
+            _ => try_unary::<T, 3, 4>(py, "angles", a, |i, o| f(i.as_flattened(), o)),
         }
-        Ok(out)
     }
     let s = parse_seq(seq)?;
     dispatch!(angles, imp(py, s, angles))
@@ -182,14 +178,15 @@ fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -
 #[pyfunction]
 fn so3_to_euler<'py>(py: Python<'py>, seq: &str, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
     fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
-        let qa = input::<T>("quat", q, 4)?;
-        let x = rows::<T, 4>(&qa);
-        let out = output::<T>(py, x.len(), 3);
-        let locked = {
-            let mut w = out.readwrite();
-            let o = rows_mut::<T, 3>(&mut w);
-            run(py, x.len(), || k::to_euler(&s, x, o)).map_err(|e| value_error("seq", None, e))?
-        };
+        if s.len() != 3 {
+            // The core's message for a short sequence, without touching the data.
+            return Err(value_error("seq", None, k::to_euler::<T>(&s, &[], &mut []).unwrap_err()));
+        }
+        let mut locked = false;
+        let out = try_unary::<T, 4, 3>(py, "quat", q, |x, o| {
+            locked = k::to_euler(&s, x, o).map_err(|e| (0, e))?;
+            Ok(())
+        })?;
         Ok((out.into_any(), locked))
     }
     let s = parse_seq(seq)?;

@@ -128,7 +128,7 @@ fn kernels(c: &mut Criterion) {
     group(c, "from_euler_ZYX", |n| {
         let mut out = vec![[0.0; 4]; n];
         Box::new(move || {
-            batch::so3::from_euler(&zyx, black_box(&inp.euler_flat[..3 * n]), &mut out);
+            batch::so3::from_euler(&zyx, black_box(&inp.euler_flat[..3 * n]), &mut out).unwrap();
             black_box(&out);
         })
     });
@@ -142,7 +142,7 @@ fn kernels(c: &mut Criterion) {
     group(c, "from_rotvec", |n| {
         let mut out = vec![[0.0; 4]; n];
         Box::new(move || {
-            batch::so3::from_rotvec(black_box(&inp.rotvecs[..n]), &mut out);
+            batch::so3::from_rotvec(black_box(&inp.rotvecs[..n]), &mut out).unwrap();
             black_box(&out);
         })
     });

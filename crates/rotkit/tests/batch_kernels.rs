@@ -107,7 +107,7 @@ macro_rules! batch_laws {
                 let mut v = vec![[T::zero(); 3]; n];
                 batch::so3::to_rotvec(&a, &mut v);
                 assert!((0..n).all(|i| v[i] == rot(&a[i]).to_rotvec()));
-                batch::so3::from_rotvec(&v, &mut back);
+                batch::so3::from_rotvec(&v, &mut back).unwrap();
                 assert!((0..n).all(|i| back[i] == UnitQuaternion::from_rotvec(v[i]).quaternion().to_xyzw()));
                 let raw = quats(n, 7);
                 batch::so3::from_quat(&raw, false, &mut back).unwrap();
@@ -127,7 +127,7 @@ macro_rules! batch_laws {
                 assert!((0..n).all(|i| ang[i] == s.from_rotation(rot(&a[i])).unwrap().0), "{seq}");
                 let flat: Vec<T> = ang.iter().flatten().copied().collect();
                 let mut q = vec![[T::zero(); 4]; n];
-                batch::so3::from_euler(&s, &flat, &mut q);
+                batch::so3::from_euler(&s, &flat, &mut q).unwrap();
                 assert!((0..n).all(|i| q[i] == s.to_rotation(&ang[i]).quaternion().to_xyzw()), "{seq}");
             }
         }

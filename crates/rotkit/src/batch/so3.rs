@@ -61,10 +61,7 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 /// Errors, before writing anything, at the first vector with a NaN or inf: turning it
 /// would give a NaN vector that looks like a result.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
-    // A separate read-only pass: cheap next to the rotation, and it vectorizes.
-    if let Some(i) = v.iter().position(|v| !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite())) {
-        return Err((i, Error::NonFinite { what: "vector" }));
-    }
+    first_non_finite(v, "vector")?;
     if inverse {
         zip_map(q, v, out, |a, v| r(a).inverse_rotate(*v));
     } else {
@@ -88,8 +85,11 @@ pub fn from_matrix<T: Real>(m: &[M<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
 }
 
 /// From rotation vectors (radians).
-pub fn from_rotvec<T: Real>(v: &[V<T>], out: &mut [Q<T>]) {
+/// Errors at the first non-finite vector, before writing anything.
+pub fn from_rotvec<T: Real>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
+    first_non_finite(v, "rotation vector")?;
     map(v, out, |v| o(UnitQuaternion::from_rotvec(*v)));
+    Ok(())
 }
 
 /// To rotation vectors.
@@ -98,8 +98,11 @@ pub fn to_rotvec<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
 }
 
 /// From modified Rodrigues parameters.
-pub fn from_mrp<T: Real>(p: &[V<T>], out: &mut [Q<T>]) {
+/// Errors at the first non-finite triple, before writing anything.
+pub fn from_mrp<T: Real>(p: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
+    first_non_finite(p, "MRP")?;
     map(p, out, |p| o(UnitQuaternion::from_mrp(*p)));
+    Ok(())
 }
 
 /// To modified Rodrigues parameters.
@@ -108,12 +111,17 @@ pub fn to_mrp<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
 }
 
 /// From Euler angles; `angles` holds `seq.len()` angles per rotation, flat.
-pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) {
+/// Errors at the first rotation with a non-finite angle, before writing anything.
+pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
+    if let Some(i) = angles.iter().position(|a| !a.is_finite()) {
+        return Err((i / seq.len(), Error::NonFinite { what: "angle triple" }));
+    }
     match seq.len() {
         1 => map(angles.as_chunks::<1>().0, out, |a| o(seq.to_rotation(a))),
         2 => map(angles.as_chunks::<2>().0, out, |a| o(seq.to_rotation(a))),
         _ => map(angles.as_chunks::<3>().0, out, |a| o(seq.to_rotation(a))),
     }
+    Ok(())
 }
 
 /// To Euler angles of a 3-axis sequence. Returns whether any rotation was at gimbal lock.
@@ -187,5 +195,14 @@ pub fn nlerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
         map(&idx, out, |&i| o(r(&pick(a, i)).nlerp(r(&pick(b, i)), t[i])));
     } else {
         zip_map(a, b, out, |a, b| o(r(a).nlerp(r(b), t[0])));
+    }
+}
+
+/// The first row with a NaN or inf, as a kernel error: a separate read-only pass,
+/// cheap next to the kernel, so that nothing is written for bad input.
+fn first_non_finite<T: Real, const K: usize>(rows: &[[T; K]], what: &'static str) -> Result<(), Fail> {
+    match rows.iter().position(|r| !r.iter().all(|c| c.is_finite())) {
+        Some(i) => Err((i, Error::NonFinite { what })),
+        None => Ok(()),
     }
 }
