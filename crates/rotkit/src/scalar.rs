@@ -48,8 +48,10 @@ pub fn sinc<T: Real>(x: T) -> T {
 #[inline]
 pub fn norm4<T: Real>(a: T, b: T, c: T, d: T) -> T {
     let n2 = a * a + b * b + c * c + d * d;
-    // Fast path: no overflow or gradual underflow in the squares.
-    if n2.is_finite() && n2 > T::min_positive_value() / T::eps() {
+    // Fast path: no overflow, and squares that fell into the subnormal range carry an
+    // absolute error of at most 4 · 2^-1075 (f64), below half an ulp of n2 once
+    // n2 ≥ 4 · MIN_POSITIVE. So only sums under that take the scaled path.
+    if n2.is_finite() && n2 >= T::c(4.0) * T::min_positive_value() {
         return n2.sqrt();
     }
     let m = a.abs().max(b.abs()).max(c.abs()).max(d.abs());

@@ -3,6 +3,7 @@
 
 use super::{map, try_map, zip_map};
 use crate::euler::{davenport_to_rotation, rotation_to_davenport};
+use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -62,6 +63,13 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 /// would give a NaN vector that looks like a result.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
     first_non_finite(v, "vector")?;
+    if q.len() == 1 && v.len() != 1 {
+        // One rotation for many vectors: build its matrix once.
+        let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
+        let m = r0.to_matrix();
+        map(v, out, |v| mat_vec(&m, *v));
+        return Ok(());
+    }
     if inverse {
         zip_map(q, v, out, |a, v| r(a).inverse_rotate(*v));
     } else {

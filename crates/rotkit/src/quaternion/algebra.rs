@@ -78,7 +78,9 @@ impl<T: Real> Quaternion<T> {
     #[inline(always)]
     pub fn normalize(self) -> Self {
         let n = self.norm();
-        if n.is_finite() && n >= T::min_positive_value() / T::eps() {
+        // Dividing by a normal |q| keeps full precision; only an overflowing or
+        // subnormal norm needs the scaled path.
+        if n.is_finite() && n >= T::min_positive_value() {
             return self / n;
         }
         // |q| overflows (components near T::MAX) or is subnormal, where it rounds to a few

@@ -105,8 +105,11 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// `q v q*`, the vector `v` turned by this rotation.
     ///
-    /// Computed as `v + w t + u × t` with `t = 2 u × v` (`u` the vector part),
-    /// which is 15 multiplications instead of the two Hamilton products.
+    /// Computed as `M v` with `M` from [`to_matrix`](Self::to_matrix), whose
+    /// diagonal is written as differences of squares (`w² + x² − y² − z²`). The
+    /// shorter `v + w t + u × t` (`t = 2 u × v`) adds terms of size |v| and 2|v| that
+    /// cancel near π, and measured 4 ulps against mpmath where this form gives 2.5,
+    /// level with scipy (`benchmarks/accuracy.py`).
     ///
     /// ```
     /// use rotkit::UnitQuaternion;
@@ -116,13 +119,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline(always)]
     pub fn rotate(self, v: [T; 3]) -> [T; 3] {
-        let q = self.0;
-        let u = [q.x, q.y, q.z];
-        let two = T::c(2.0);
-        let t = cross(u, v);
-        let t = [two * t[0], two * t[1], two * t[2]];
-        let ut = cross(u, t);
-        [v[0] + q.w * t[0] + ut[0], v[1] + q.w * t[1] + ut[1], v[2] + q.w * t[2] + ut[2]]
+        mat_vec(&self.to_matrix(), v)
     }
 
     /// `q* v q`, the vector turned by the inverse rotation.
@@ -146,9 +143,23 @@ impl<T: Real> Mul for UnitQuaternion<T> {
         // multiplication-stability test). The product of unit quaternions has
         // |q|² = 1 + δ with δ of a few ulps, and one Newton step for 1/√(|q|²),
         // (3 − |q|²)/2, brings it to 1 − O(δ²): exact to rounding, with no square
-        // root, division or branch, so the batch loop still vectorizes.
-        Self(q * ((T::c(3.0) - q.norm2()) * T::c(0.5)))
+        // root or division (the branch is a select), so the batch loop still vectorizes.
+        let n2 = q.norm2();
+        // Only when the drift has grown past a few ulps: a product that is already
+        // unit to rounding is left as it is, with no extra rounding of its own.
+        let f = if (n2 - T::one()).abs() > T::c(8.0) * T::eps() { (T::c(3.0) - n2) * T::c(0.5) } else { T::one() };
+        Self(q * f)
     }
+}
+
+/// `M v` for a row-major 3×3 `M`.
+#[inline(always)]
+pub fn mat_vec<T: Real>(m: &[[T; 3]; 3], v: [T; 3]) -> [T; 3] {
+    [
+        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
+    ]
 }
 
 /// `a × b`.
