@@ -250,9 +250,9 @@ def test_davenport_match_scipy(axes, order, angles):
 
 
 def _near_lock_davenport(ang, lam) -> bool:
-    # scipy's middle angle is θ − λ with θ ∈ [0, π]: locked at θ = 0 or π.
-    theta = ang[1] + lam
-    return min(abs(theta), abs(theta - np.pi)) < 1e-3
+    # scipy's middle angle is θ − λ with θ ∈ [0, π], locked at θ = 0 or π; when the
+    # axes make λ negative both flip sign (θ = λ − middle), so check both readings.
+    return any(min(abs(theta), abs(theta - np.pi)) < 1e-3 for theta in (ang[1] + lam, lam - ang[1]))
 
 
 # ------------------------------------------------------------------ apply

@@ -24,13 +24,20 @@ impl<T: Real> UnitQuaternion<T> {
     /// taken in [0, π] (so `q` and `−q` give the same result, as scipy's `**`).
     #[inline(always)]
     pub fn powf(self, t: T) -> Self {
-        let q = self.canonical().quaternion();
+        self.canonical().pow_arc(t)
+    }
+
+    /// `q^t` along the arc `q` gives, without choosing the sign: `w < 0` means the
+    /// long way round.
+    #[inline(always)]
+    fn pow_arc(self, t: T) -> Self {
+        let q = self.0;
         let n = norm3(q.x, q.y, q.z);
-        let half = n.atan2(q.w); // θ/2 in [0, π/2]
+        let half = n.atan2(q.w); // θ/2
         let half_t = half * t;
         // sin(tθ/2)/sin(θ/2) = t·sinc(tθ/2)/sinc(θ/2): finite and exact as θ → 0.
-        let s = if n == T::zero() { t } else { t * sinc(half_t) / sinc(half) };
         // sinc(half) = sin(half)/half and n = sin(half), so s·v is sin(tθ/2)·axis.
+        let s = if n == T::zero() { t } else { t * sinc(half_t) / sinc(half) };
         Self::new_unchecked(Quaternion::new(half_t.cos(), s * q.x, s * q.y, s * q.z))
     }
 
@@ -39,11 +46,20 @@ impl<T: Real> UnitQuaternion<T> {
     ///
     /// Written as `self · (self⁻¹ other)^t`, whose power uses `sinc` ratios, so there is
     /// no division by `sin θ` and no nlerp fallback is needed near parallel inputs.
-    /// When the two rotations are π apart (`dot = 0`) both arcs are equally short;
-    /// the arc through `self⁻¹ other` as given, with `w = +0`, is taken.
+    /// The shorter arc is the one where `w` of `self⁻¹ other`, i.e. `self · other`,
+    /// is positive. That dot product is summed in f64: for f32 rotations nearly π
+    /// apart it is smaller than its own f32 rounding error, and an f32 sign would
+    /// send the path the long way round (found by `benchmarks/accuracy.py`).
+    /// When the dot is exactly 0 both arcs are equally short; the one through
+    /// `self⁻¹ other` as computed is taken.
     #[inline(always)]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        self * (self.inverse() * other).powf(t)
+        let (p, q) = (self.0, other.0);
+        let f = |x: T| x.to_f64().unwrap_or(0.0);
+        let dot = f(p.w) * f(q.w) + f(p.x) * f(q.x) + f(p.y) * f(q.y) + f(p.z) * f(q.z);
+        let rel = (self.inverse() * other).quaternion();
+        let rel = if dot < 0.0 { -rel } else { rel };
+        self * Self::new_unchecked(rel).pow_arc(t)
     }
 
     /// Normalized linear interpolation along the shorter arc. Cheaper than slerp,
