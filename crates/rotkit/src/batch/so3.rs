@@ -30,6 +30,7 @@ fn m3<T: Real>(m: &M<T>) -> [[T; 3]; 3] {
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
     try_map(q, out, |a| {
         let q = if scalar_first { Quaternion::from_wxyz(*a) } else { Quaternion::from_xyzw(*a) };
+        q.check("quaternion")?;
         Ok(o(UnitQuaternion::try_new(q)?))
     })
 }

@@ -99,13 +99,6 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn try_normalize(self) -> Result<Self> {
-        // Fast path: a finite |q|² in the normal range means every component is finite
-        // and not all are zero, so no separate check is needed (and this is
-        // bit-identical to `normalize`, whose norm takes the same square root here).
-        let n2 = self.norm2();
-        if n2.is_finite() && n2 >= T::c(4.0) * T::min_positive_value() {
-            return Ok(self / n2.sqrt());
-        }
         self.check("quaternion")?;
         Ok(self.normalize())
     }
