@@ -331,7 +331,7 @@ arrays are unchanged afterwards, and an `out=` array is not partly written.
   `to_rotation` reject non-finite input.
 - **Zero-norm quaternion / complex number**: `ValueError ... has zero norm`. A quaternion of norm
   1e-300 or 1e300 is valid and normalized exactly (scaled first).
-- **Reflection or singular matrix** (`det <= 0`): `ValueError ... determinant ... <= 0`. A
+- **Reflection or singular matrix** (`det <= 0`): `ValueError ... determinant ... not positive`. A
   non-orthogonal matrix with `det > 0` is valid and projected to the nearest rotation.
 - **Unknown Euler sequence** (letters outside xyz, mixed case, a repeated neighbour, wrong
   length; fewer than 3 axes for `as_euler`): `ValueError` naming `seq`.
