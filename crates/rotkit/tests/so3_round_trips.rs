@@ -171,3 +171,13 @@ mod with_f32 {
 mod with_f64 {
     round_trips!(f64);
 }
+
+/// Regression (cargo fuzz, target `rotvec`): a finite rotation vector whose norm
+/// overflows came back 4.000000000000002 ulps off unit norm.
+#[test]
+fn from_rotvec_of_an_overflowing_vector_is_unit() {
+    let v = [-1.797692702900556e308_f64, -8.549023623473574e304, -8.229185841591625e304];
+    let q = rotkit::UnitQuaternion::from_rotvec(v).quaternion();
+    let n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    assert!(((n2 - 1.0) / (n2.sqrt() + 1.0)).abs() <= 2.0 * f64::EPSILON, "{q:?}");
+}

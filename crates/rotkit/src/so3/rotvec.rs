@@ -17,15 +17,21 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn from_rotvec(v: [T; 3]) -> Self {
         let theta = norm3(v[0], v[1], v[2]);
-        if !theta.is_finite() {
-            // |v| overflows although v is finite: take the half angle and the axis from v
+        // Past ~1/MIN_POSITIVE, sin(θ/2)/θ is subnormal and the products lose their
+        // digits (cargo fuzz found 4-ulp norms there); |v| may also overflow although v
+        // is finite. Both take the axis-first form.
+        if !theta.is_finite() || theta >= T::c(0.25) / T::min_positive_value() {
+            // Take the half angle and the axis from v
             // scaled by its largest component (the angle is then only known mod 2π to
             // ~1e292 rad, but the result is still a rotation, not NaN).
             let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
             let u = [v[0] / m, v[1] / m, v[2] / m];
             let nu = norm3(u[0], u[1], u[2]);
             let (s, c) = (m * T::c(0.5) * nu).sin_cos();
-            return Self::new_unchecked(Quaternion::new(c, s * u[0] / nu, s * u[1] / nu, s * u[2] / nu));
+            // Normalized at the end: the separate sin/cos of a huge argument and the axis
+            // division leave the norm up to ~4 ulps off (cargo-fuzz `rotvec`, regression
+            // test `from_rotvec_of_an_overflowing_vector_is_unit`).
+            return Self::new_unchecked(Quaternion::new(c, s * u[0] / nu, s * u[1] / nu, s * u[2] / nu).normalize());
         }
         let half = theta * T::c(0.5);
         let s = T::c(0.5) * sinc(half);
