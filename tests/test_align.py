@@ -14,15 +14,12 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 
 import rotkit as rk
+from _oracle import quat_dist
 
 TOL = 1e-10
 oracle = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def quat_dist(a, b) -> float:
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    d = np.minimum(np.abs(a - b).max(axis=-1), np.abs(a + b).max(axis=-1))
-    return float(np.max(d)) if d.size else 0.0
 
 
 def eigengap(q, w) -> float:

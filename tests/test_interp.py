@@ -17,16 +17,12 @@ from scipy.spatial.transform import RotationSpline as SRotationSpline
 from scipy.spatial.transform import Slerp as SSlerp
 
 import rotkit as rk
+from _oracle import quat_dist
 
 TOL = 1e-10
 oracle = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def quat_dist(a, b) -> float:
-    """max over the batch of min(|a − b|, |a + b|), in NumPy (q and −q are one rotation)."""
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    d = np.minimum(np.abs(a - b).max(axis=-1), np.abs(a + b).max(axis=-1))
-    return float(np.max(d)) if d.size else 0.0
 
 
 @st.composite
