@@ -7,7 +7,7 @@ Every conversion is measured in both directions (quat, matrix, rotvec, Euler in 
 conventions, MRP), plus apply, compose and slerp, in float64 and float32, on these
 input sets: uniform random rotations; angles 1e-15..1e-3 rad; angles within 1e-12..1e-3
 of π; middle Euler angle within 1e-15..1e-3 of the gimbal lock; matrices perturbed off
-orthogonality by 1e-12..1e-3 (reference: the mpmath polar factor); quaternions with
+orthogonality by 1e-12..1e-3, and by 1e-16..1e-12 (reference: the mpmath polar factor); quaternions with
 norms 1e-150 and 1e150.
 
 Errors are in units of the output dtype's machine epsilon:
@@ -362,6 +362,11 @@ def measure(sets, n_euler, seed=11, ops=None):
                     pert = 10 ** g.uniform(-12, -3, n)
                     noisy = (mats.astype(np.float64) + pert[:, None, None] * g.normal(size=(n, 3, 3))).astype(DT[dt])
                     variants.append(("perturbed 1e-12..1e-3", noisy))
+                    # Below scipy's 1e-12 orthogonality check, where a matrix is read as
+                    # is and the perturbation shows up linearly (issue 7's set stops at 1e-12).
+                    pert = 10 ** g.uniform(-16, -12, n)
+                    tiny = (mats.astype(np.float64) + pert[:, None, None] * g.normal(size=(n, 3, 3))).astype(DT[dt])
+                    variants.append(("perturbed 1e-16..1e-12", tiny))
                 for label, ms in variants:
                     ref = [m_quat_of_orthogonal(m_polar([[mp.mpf(float(c)) for c in row] for row in m])) for m in ms]
                     for lib, fn in (("rotkit", rk.Rotation.from_matrix), ("scipy", SR.from_matrix)):

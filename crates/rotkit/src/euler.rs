@@ -125,6 +125,14 @@ impl EulerSeq {
     /// # Errors
     /// A sequence of fewer than 3 axes.
     pub fn from_rotation<T: Real>(&self, r: UnitQuaternion<T>) -> Result<([T; 3], bool)> {
+        self.from_rotation_of(r, T::eps())
+    }
+
+    /// [`from_rotation`](Self::from_rotation) for a rotation read from data of precision
+    /// `data_eps` but computed in `T` (the batch kernels compute float32 data in f64):
+    /// the lock is reported within `max(1e-7, 8·data_eps)`, so float32 data exactly at
+    /// the lock to their own rounding are reported as locked.
+    pub fn from_rotation_of<T: Real>(&self, r: UnitQuaternion<T>, data_eps: T) -> Result<([T; 3], bool)> {
         if self.len != 3 {
             return Err(Error::BadSequence(format!(
                 "seq must have 3 axes to convert a rotation to angles; got {} axes",
@@ -149,7 +157,7 @@ impl EulerSeq {
             (q.w - v[j], v[i] + v[k] * sign, v[j] + q.w, v[k] * sign - v[i])
         };
         let lamb = if symmetric { T::zero() } else { T::FRAC_PI_2() };
-        Ok(angles_from_abcd(a, b, c, d, lamb, !self.intrinsic, if symmetric { T::one() } else { sign }))
+        Ok(angles_from_abcd(a, b, c, d, lamb, !self.intrinsic, if symmetric { T::one() } else { sign }, data_eps))
     }
 }
 
@@ -165,9 +173,11 @@ fn elementary<T: Real>(axis: usize, angle: T) -> Quaternion<T> {
 /// Bernardes & Viollet's general step. `(a, b, c, d)` are the permuted quaternion
 /// components, `lamb` the angle between the first and last axes (π/2 for Tait–Bryan),
 /// `extrinsic` the order the angles are returned in, `sign` the handedness of the
-/// axis permutation, applied to the last extrinsic angle.
+/// axis permutation, applied to the last extrinsic angle, `data_eps` the precision of
+/// the data the rotation was read from (for the lock report).
 #[inline(always)]
-fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, sign: T) -> ([T; 3], bool) {
+#[allow(clippy::too_many_arguments)]
+fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, sign: T, data_eps: T) -> ([T; 3], bool) {
     let pi = T::PI();
     let two = T::c(2.0);
     // |a|, |b|, |c|, |d| ≤ 2 for a unit quaternion, so the plain square roots cannot
@@ -177,7 +187,7 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     let half_diff = d.atan2(c);
     // Never below the `exact` threshold: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a
     // rotation whose third angle is zeroed must also be reported as locked.
-    let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * T::eps());
+    let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * data_eps.max(T::eps()));
     let near0 = mid.abs() <= tol;
     let near_pi = (mid - pi).abs() <= tol;
     let locked = near0 || near_pi;
@@ -252,6 +262,12 @@ pub fn davenport_axes<T: Real>(axes: &[[T; 3]; 3]) -> Result<[[T; 3]; 3]> {
 /// The Davenport angles of a rotation about unit `axes` (consecutive ones orthogonal):
 /// Bernardes & Viollet's general method, with `λ` the angle from the first to the last axis.
 pub fn rotation_to_davenport<T: Real>(r: UnitQuaternion<T>, axes: &[[T; 3]; 3], intrinsic: bool) -> ([T; 3], bool) {
+    rotation_to_davenport_of(r, axes, intrinsic, T::eps())
+}
+
+/// [`rotation_to_davenport`] for data of precision `data_eps` computed in `T`
+/// (see [`EulerSeq::from_rotation_of`]).
+pub fn rotation_to_davenport_of<T: Real>(r: UnitQuaternion<T>, axes: &[[T; 3]; 3], intrinsic: bool, data_eps: T) -> ([T; 3], bool) {
     let (n1, mut n2, n3) = if intrinsic { (axes[2], axes[1], axes[0]) } else { (axes[0], axes[1], axes[2]) };
     let mut nc = cross(n1, n2);
     let mut lamb = dot3(n3, nc).atan2(dot3(n3, n1));
@@ -266,7 +282,7 @@ pub fn rotation_to_davenport<T: Real>(r: UnitQuaternion<T>, axes: &[[T; 3]; 3], 
     let qt = (ql * r).quaternion();
     let v = [qt.x, qt.y, qt.z];
     let (a, b, c, d) = (qt.w, dot3(v, n1), dot3(v, n2), dot3(v, nc));
-    let (mut ang, locked) = angles_from_abcd(a, b, c, d, lamb, !intrinsic, T::one());
+    let (mut ang, locked) = angles_from_abcd(a, b, c, d, lamb, !intrinsic, T::one(), data_eps);
     if flipped {
         ang[1] = -ang[1];
     }

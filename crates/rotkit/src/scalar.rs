@@ -15,6 +15,15 @@ pub trait Real:
     fn eps() -> Self {
         Self::epsilon()
     }
+    /// The type the batch kernels compute in: `f64` for both widths. float32 data are
+    /// read, widened in registers, computed in f64 and rounded once when stored (as
+    /// glibc's `float` functions and scipy do), so a float32 result is correctly
+    /// rounded or nearly so, and still moves half the bytes of float64.
+    type Wide: Real;
+    /// `self` in the wide type (exact).
+    fn widen(self) -> Self::Wide;
+    /// The nearest `Self` to `x` (round to nearest; out of range gives ±inf).
+    fn narrow(x: Self::Wide) -> Self;
 }
 
 impl Real for f32 {
@@ -22,11 +31,29 @@ impl Real for f32 {
     fn c(x: f64) -> Self {
         x as f32
     }
+    type Wide = f64;
+    #[inline(always)]
+    fn widen(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn narrow(x: f64) -> f32 {
+        x as f32
+    }
 }
 
 impl Real for f64 {
     #[inline(always)]
     fn c(x: f64) -> Self {
+        x
+    }
+    type Wide = f64;
+    #[inline(always)]
+    fn widen(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn narrow(x: f64) -> f64 {
         x
     }
 }

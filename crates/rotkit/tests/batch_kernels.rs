@@ -1,6 +1,7 @@
 //! The batch kernels are loops over the per-element formulas (DESIGN: "each formula is
 //! written once, per element"). So each kernel must equal, bit for bit, the element
-//! formula applied one at a time, on both sides of the parallel threshold, with
+//! formula applied one at a time in `T::Wide` (f64) and rounded to `T` (the kernels
+//! compute float32 data in f64), on both sides of the parallel threshold, with
 //! length-1 operands broadcast, and a failing element reported by its index.
 
 mod common;
@@ -33,6 +34,18 @@ macro_rules! batch_laws {
     ($T:ident) => {
         use super::*;
         type T = $T;
+        type W = <T as Real>::Wide;
+
+        /// Rounds a wide result to storage, as the kernels do.
+        fn st<const K: usize>(a: [W; K]) -> [T; K] {
+            a.map(T::narrow)
+        }
+        fn wd<const K: usize>(a: [T; K]) -> [W; K] {
+            a.map(T::widen)
+        }
+        fn sq(u: UnitQuaternion<W>) -> [T; 4] {
+            st(u.quaternion().to_xyzw())
+        }
 
         fn quats(n: usize, seed: u64) -> Vec<[T; 4]> {
             let mut r = Rng(seed);
@@ -49,8 +62,15 @@ macro_rules! batch_laws {
             (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(4.0 * x))).collect()
         }
 
-        fn rot(a: &[T; 4]) -> UnitQuaternion<T> {
-            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+        /// A stored rotation as the kernels read it: widened, and for float32 data made
+        /// unit in f64 by one Newton step.
+        fn rot(a: &[T; 4]) -> UnitQuaternion<W> {
+            let q = Quaternion::from_xyzw(wd(*a));
+            if T::eps().widen() > W::eps() {
+                UnitQuaternion::new_unchecked(q * ((3.0 - q.norm2()) * 0.5))
+            } else {
+                UnitQuaternion::new_unchecked(q)
+            }
         }
 
         #[test]
@@ -60,13 +80,13 @@ macro_rules! batch_laws {
                 let mut out = vec![[T::zero(); 4]; n];
                 batch::quat::mul_wxyz(&a, &b, &mut out);
                 for i in 0..n {
-                    assert_eq!(out[i], (Quaternion::from_wxyz(a[i]) * Quaternion::from_wxyz(b[i])).to_wxyz(), "n = {n}, i = {i}");
+                    assert_eq!(out[i], st((Quaternion::from_wxyz(wd(a[i])) * Quaternion::from_wxyz(wd(b[i]))).to_wxyz()), "n = {n}, i = {i}");
                 }
                 // Broadcasting either side from length 1.
                 batch::quat::mul_wxyz(&a[..1], &b, &mut out);
-                assert!((0..n).all(|i| out[i] == (Quaternion::from_wxyz(a[0]) * Quaternion::from_wxyz(b[i])).to_wxyz()));
+                assert!((0..n).all(|i| out[i] == st((Quaternion::from_wxyz(wd(a[0])) * Quaternion::from_wxyz(wd(b[i]))).to_wxyz())));
                 batch::quat::mul_wxyz(&a, &b[..1], &mut out);
-                assert!((0..n).all(|i| out[i] == (Quaternion::from_wxyz(a[i]) * Quaternion::from_wxyz(b[0])).to_wxyz()));
+                assert!((0..n).all(|i| out[i] == st((Quaternion::from_wxyz(wd(a[i])) * Quaternion::from_wxyz(wd(b[0]))).to_wxyz())));
             }
         }
 
@@ -76,14 +96,14 @@ macro_rules! batch_laws {
                 let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5));
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::compose(&a, &b, &mut q);
-                assert!((0..n).all(|i| q[i] == (rot(&a[i]) * rot(&b[i])).quaternion().to_xyzw()), "compose, n = {n}");
+                assert!((0..n).all(|i| q[i] == sq(rot(&a[i]) * rot(&b[i]))), "compose, n = {n}");
                 let mut w = vec![[T::zero(); 3]; n];
                 batch::so3::apply(&a, &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == rot(&a[i]).rotate(v[i])), "apply, n = {n}");
+                assert!((0..n).all(|i| w[i] == st(rot(&a[i]).rotate(wd(v[i])))), "apply, n = {n}");
                 batch::so3::apply(&a, &v, true, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == rot(&a[i]).inverse_rotate(v[i])), "apply inverse, n = {n}");
+                assert!((0..n).all(|i| w[i] == st(rot(&a[i]).inverse_rotate(wd(v[i])))), "apply inverse, n = {n}");
                 batch::so3::apply(&a[..1], &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == rot(&a[0]).rotate(v[i])), "apply broadcast, n = {n}");
+                assert!((0..n).all(|i| w[i] == st(rot(&a[0]).rotate(wd(v[i])))), "apply broadcast, n = {n}");
             }
         }
 
@@ -95,23 +115,24 @@ macro_rules! batch_laws {
                 batch::so3::to_matrix(&a, &mut m);
                 for i in 0..n {
                     let e = rot(&a[i]).to_matrix();
-                    assert_eq!(m[i], [e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], e[2][0], e[2][1], e[2][2]]);
+                    assert_eq!(m[i], st([e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], e[2][0], e[2][1], e[2][2]]));
                 }
                 let mut back = vec![[T::zero(); 4]; n];
                 batch::so3::from_matrix(&m, &mut back).unwrap();
                 for i in 0..n {
-                    let e = UnitQuaternion::try_from_matrix(&[[m[i][0], m[i][1], m[i][2]], [m[i][3], m[i][4], m[i][5]], [m[i][6], m[i][7], m[i][8]]]).unwrap();
-                    assert_eq!(back[i], e.quaternion().to_xyzw());
+                    let w = wd(m[i]);
+                    let e = UnitQuaternion::try_from_matrix_of(&[[w[0], w[1], w[2]], [w[3], w[4], w[5]], [w[6], w[7], w[8]]], T::eps().widen()).unwrap();
+                    assert_eq!(back[i], sq(e));
                     assert!(rot_dist(rot(&back[i]), rot(&a[i])) <= 8.0 * eps::<T>());
                 }
                 let mut v = vec![[T::zero(); 3]; n];
                 batch::so3::to_rotvec(&a, &mut v);
-                assert!((0..n).all(|i| v[i] == rot(&a[i]).to_rotvec()));
+                assert!((0..n).all(|i| v[i] == st(rot(&a[i]).to_rotvec())));
                 batch::so3::from_rotvec(&v, &mut back).unwrap();
-                assert!((0..n).all(|i| back[i] == UnitQuaternion::from_rotvec(v[i]).quaternion().to_xyzw()));
+                assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::from_rotvec(wd(v[i])))));
                 let raw = quats(n, 7);
                 batch::so3::from_quat(&raw, false, &mut back).unwrap();
-                assert!((0..n).all(|i| back[i] == UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().quaternion().to_xyzw()));
+                assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(raw[i]))).unwrap())));
             }
         }
 
@@ -124,11 +145,11 @@ macro_rules! batch_laws {
                 let s = EulerSeq::parse(seq).unwrap();
                 let mut ang = vec![[T::zero(); 3]; n];
                 batch::so3::to_euler(&s, &a, &mut ang).unwrap();
-                assert!((0..n).all(|i| ang[i] == s.from_rotation(rot(&a[i])).unwrap().0), "{seq}");
+                assert!((0..n).all(|i| ang[i] == st(s.from_rotation_of(rot(&a[i]), T::eps().widen()).unwrap().0)), "{seq}");
                 let flat: Vec<T> = ang.iter().flatten().copied().collect();
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::from_euler(&s, &flat, &mut q).unwrap();
-                assert!((0..n).all(|i| q[i] == s.to_rotation(&ang[i]).quaternion().to_xyzw()), "{seq}");
+                assert!((0..n).all(|i| q[i] == sq(s.to_rotation(&wd(ang[i])))), "{seq}");
             }
         }
 
@@ -153,11 +174,11 @@ macro_rules! batch_laws {
                 let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
                 let mut out = vec![[T::zero(); 4]; n];
                 batch::so3::slerp(&a, &b, &t, &mut out);
-                assert!((0..n).all(|i| out[i] == rot(&a[i]).slerp(rot(&b[i]), t[i]).quaternion().to_xyzw()), "n = {n}");
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).slerp(rot(&b[i]), t[i].widen()))), "n = {n}");
                 batch::so3::slerp(&a[..1], &b, &t[..1], &mut out);
-                assert!((0..n).all(|i| out[i] == rot(&a[0]).slerp(rot(&b[i]), t[0]).quaternion().to_xyzw()), "n = {n}");
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[i]), t[0].widen()))), "n = {n}");
                 batch::so3::slerp(&a[..1], &b[..1], &t, &mut out);
-                assert!((0..n).all(|i| out[i] == rot(&a[0]).slerp(rot(&b[0]), t[i]).quaternion().to_xyzw()), "n = {n}");
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[0]), t[i].widen()))), "n = {n}");
             }
         }
 

@@ -1,8 +1,11 @@
 //! Batch kernels for 3D rotations, stored as unit quaternions `[x, y, z, w]`
 //! (scalar last, scipy's order) per element. Matrices are row-major `[T; 9]`.
+//!
+//! Each element is widened to `T::Wide` (f64) on load, computed there and rounded
+//! once on store: see [`Real::Wide`]. For f64 that is the identity.
 
 use super::{map, try_map, zip_map};
-use crate::euler::{davenport_to_rotation, rotation_to_davenport};
+use crate::euler::{davenport_to_rotation, rotation_to_davenport_of};
 use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -11,35 +14,61 @@ type Q<T> = [T; 4];
 type V<T> = [T; 3];
 type M<T> = [T; 9];
 type Fail = (usize, Error);
+type W<T> = <T as Real>::Wide;
 
+/// A stored rotation, widened.
+///
+/// A float32 rotation is unit only to float32 rounding (`|q|² = 1 ± 1e-7`), and the
+/// formulas that assume `|q| = 1` (the matrix, `q v q*`) would carry that error into
+/// the result. One Newton step `(3 − |q|²)/2` in f64 makes it unit to 1e-14, so what is
+/// read is the rotation the data stand for (as scipy, which normalizes in f64). For
+/// f64 data the branch is false at compile time.
 #[inline(always)]
-fn r<T: Real>(a: &Q<T>) -> UnitQuaternion<T> {
-    UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+fn r<T: Real>(a: &Q<T>) -> UnitQuaternion<W<T>> {
+    let q = Quaternion::from_xyzw(a.map(T::widen));
+    if T::eps().widen() > W::<T>::eps() {
+        let w = <W<T> as Real>::c;
+        UnitQuaternion::new_unchecked(q * ((w(3.0) - q.norm2()) * w(0.5)))
+    } else {
+        UnitQuaternion::new_unchecked(q)
+    }
+}
+/// A wide rotation, rounded for storage.
+#[inline(always)]
+fn o<T: Real>(u: UnitQuaternion<W<T>>) -> Q<T> {
+    u.quaternion().to_xyzw().map(T::narrow)
 }
 #[inline(always)]
-fn o<T: Real>(u: UnitQuaternion<T>) -> Q<T> {
-    u.quaternion().to_xyzw()
-}
-#[inline(always)]
-fn m3<T: Real>(m: &M<T>) -> [[T; 3]; 3] {
+fn m3<T: Real>(m: &M<T>) -> [[W<T>; 3]; 3] {
+    let m = m.map(T::widen);
     [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+}
+#[inline(always)]
+fn wv<T: Real>(v: &V<T>) -> V<W<T>> {
+    v.map(T::widen)
+}
+#[inline(always)]
+fn nv<T: Real>(v: V<W<T>>) -> V<T> {
+    v.map(T::narrow)
 }
 
 /// Normalizes quaternions given in `[x, y, z, w]` (or `[w, x, y, z]` when
 /// `scalar_first`) into rotations; errors at the first zero or non-finite one.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
     try_map(q, out, |a| {
-        let q = if scalar_first { Quaternion::from_wxyz(*a) } else { Quaternion::from_xyzw(*a) };
+        let a = a.map(T::widen);
+        let q = if scalar_first { Quaternion::from_wxyz(a) } else { Quaternion::from_xyzw(a) };
         q.check("quaternion")?;
-        Ok(o(UnitQuaternion::try_new(q)?))
+        Ok(o::<T>(UnitQuaternion::try_new(q)?))
     })
 }
 
 /// The stored quaternions, optionally canonical (`w ≥ 0`) and/or scalar first.
 pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &mut [Q<T>]) {
     map(q, out, |a| {
-        let u = if canonical { r(a).canonical() } else { r(a) };
-        let q = u.quaternion();
+        // Sign flips and reordering only: no arithmetic, nothing to widen.
+        let u = UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a));
+        let q = if canonical { u.canonical() } else { u }.quaternion();
         if scalar_first {
             q.to_wxyz()
         } else {
@@ -50,7 +79,7 @@ pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &m
 
 /// Compositions `a[i] * b[i]` (first `b`, then `a`), broadcasting length 1.
 pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-    zip_map(a, b, out, |a, b| o(r(a) * r(b)));
+    zip_map(a, b, out, |a, b| o::<T>(r(a) * r(b)));
 }
 
 /// Inverses (conjugates).
@@ -67,13 +96,13 @@ pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -
         // One rotation for many vectors: build its matrix once.
         let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
         let m = r0.to_matrix();
-        map(v, out, |v| mat_vec(&m, *v));
+        map(v, out, |v| nv::<T>(mat_vec(&m, wv(v))));
         return Ok(());
     }
     if inverse {
-        zip_map(q, v, out, |a, v| r(a).inverse_rotate(*v));
+        zip_map(q, v, out, |a, v| nv::<T>(r(a).inverse_rotate(wv(v))));
     } else {
-        zip_map(q, v, out, |a, v| r(a).rotate(*v));
+        zip_map(q, v, out, |a, v| nv::<T>(r(a).rotate(wv(v))));
     }
     Ok(())
 }
@@ -82,40 +111,40 @@ pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -
 pub fn to_matrix<T: Real>(q: &[Q<T>], out: &mut [M<T>]) {
     map(q, out, |a| {
         let m = r(a).to_matrix();
-        [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]]
+        [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]].map(T::narrow)
     });
 }
 
 /// From matrices: orthogonal ones read directly, others projected first; errors at
 /// the first reflection, singular or non-finite matrix.
 pub fn from_matrix<T: Real>(m: &[M<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
-    try_map(m, out, |m| UnitQuaternion::try_from_matrix(&m3(m)).map(o))
+    try_map(m, out, |m| UnitQuaternion::try_from_matrix_of(&m3(m), T::eps().widen()).map(o::<T>))
 }
 
 /// From rotation vectors (radians).
 /// Errors at the first non-finite vector, before writing anything.
 pub fn from_rotvec<T: Real>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
     first_non_finite(v, "rotation vector")?;
-    map(v, out, |v| o(UnitQuaternion::from_rotvec(*v)));
+    map(v, out, |v| o::<T>(UnitQuaternion::from_rotvec(wv(v))));
     Ok(())
 }
 
 /// To rotation vectors.
 pub fn to_rotvec<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
-    map(q, out, |a| r(a).to_rotvec());
+    map(q, out, |a| nv::<T>(r(a).to_rotvec()));
 }
 
 /// From modified Rodrigues parameters.
 /// Errors at the first non-finite triple, before writing anything.
 pub fn from_mrp<T: Real>(p: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
     first_non_finite(p, "MRP")?;
-    map(p, out, |p| o(UnitQuaternion::from_mrp(*p)));
+    map(p, out, |p| o::<T>(UnitQuaternion::from_mrp(wv(p))));
     Ok(())
 }
 
 /// To modified Rodrigues parameters.
 pub fn to_mrp<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
-    map(q, out, |a| r(a).to_mrp());
+    map(q, out, |a| nv::<T>(r(a).to_mrp()));
 }
 
 /// From Euler angles; `angles` holds `seq.len()` angles per rotation, flat.
@@ -125,9 +154,9 @@ pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) -> Re
         return Err((i / seq.len(), Error::NonFinite { what: "angle triple" }));
     }
     match seq.len() {
-        1 => map(angles.as_chunks::<1>().0, out, |a| o(seq.to_rotation(a))),
-        2 => map(angles.as_chunks::<2>().0, out, |a| o(seq.to_rotation(a))),
-        _ => map(angles.as_chunks::<3>().0, out, |a| o(seq.to_rotation(a))),
+        1 => map(angles.as_chunks::<1>().0, out, |a| o::<T>(seq.to_rotation(&a.map(T::widen)))),
+        2 => map(angles.as_chunks::<2>().0, out, |a| o::<T>(seq.to_rotation(&a.map(T::widen)))),
+        _ => map(angles.as_chunks::<3>().0, out, |a| o::<T>(seq.to_rotation(&a.map(T::widen)))),
     }
     Ok(())
 }
@@ -137,49 +166,51 @@ pub fn to_euler<T: Real>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>]) -> Result
     if seq.len() != 3 {
         return seq.from_rotation(UnitQuaternion::<T>::identity()).map(|_| false);
     }
+    let data_eps = T::eps().widen();
     let locked = AtomicBool::new(false);
     map(q, out, |a| {
         // len() == 3 was checked, so from_rotation cannot fail.
-        let (ang, lock) = seq.from_rotation(r(a)).unwrap_or(([T::nan(); 3], false));
+        let (ang, lock) = seq.from_rotation_of(r(a), data_eps).unwrap_or(([num_traits::Float::nan(); 3], false));
         if lock {
             locked.store(true, Ordering::Relaxed);
         }
-        ang
+        nv::<T>(ang)
     });
     Ok(locked.into_inner())
 }
 
 /// From Davenport angles about `axes` (unit, consecutive orthogonal), broadcasting length 1.
 pub fn from_davenport<T: Real>(axes: &[[V<T>; 3]], intrinsic: bool, angles: &[V<T>], out: &mut [Q<T>]) {
-    zip_map(axes, angles, out, |ax, an| o(davenport_to_rotation(ax, intrinsic, an)));
+    zip_map(axes, angles, out, |ax, an| o::<T>(davenport_to_rotation(&ax.map(|a| wv(&a)), intrinsic, &wv(an))));
 }
 
 /// To Davenport angles, broadcasting length 1. Returns whether any was at gimbal lock.
 pub fn to_davenport<T: Real>(axes: &[[V<T>; 3]], intrinsic: bool, q: &[Q<T>], out: &mut [V<T>]) -> bool {
     let locked = AtomicBool::new(false);
+    let data_eps = T::eps().widen();
     zip_map(axes, q, out, |ax, a| {
-        let (ang, lock) = rotation_to_davenport(r(a), ax, intrinsic);
+        let (ang, lock) = rotation_to_davenport_of(r(a), &ax.map(|a| wv(&a)), intrinsic, data_eps);
         if lock {
             locked.store(true, Ordering::Relaxed);
         }
-        ang
+        nv::<T>(ang)
     });
     locked.into_inner()
 }
 
 /// Rotation angles in [0, π].
 pub fn magnitude<T: Real>(q: &[Q<T>], out: &mut [T]) {
-    map(q, out, |a| r(a).magnitude());
+    map(q, out, |a| T::narrow(r(a).magnitude()));
 }
 
 /// Geodesic angles between `a[i]` and `b[i]`, broadcasting length 1.
 pub fn angle_to<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [T]) {
-    zip_map(a, b, out, |a, b| r(a).angle_to(r(b)));
+    zip_map(a, b, out, |a, b| T::narrow(r(a).angle_to(r(b))));
 }
 
 /// Powers `q[i]^t[i]`, broadcasting length 1.
 pub fn powf<T: Real>(q: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
-    zip_map(q, t, out, |a, t| o(r(a).powf(*t)));
+    zip_map(q, t, out, |a, t| o::<T>(r(a).powf(t.widen())));
 }
 
 /// Slerp from `a[i]` to `b[i]` at `t[i]`; each of the three may have length 1.
@@ -188,9 +219,9 @@ pub fn slerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     let pick = |s: &[Q<T>], i: usize| if s.len() == 1 { s[0] } else { s[i] };
     if t.len() == n && n != 1 {
         let idx: Vec<usize> = (0..n).collect();
-        map(&idx, out, |&i| o(r(&pick(a, i)).slerp(r(&pick(b, i)), t[i])));
+        map(&idx, out, |&i| o::<T>(r(&pick(a, i)).slerp(r(&pick(b, i)), t[i].widen())));
     } else {
-        zip_map(a, b, out, |a, b| o(r(a).slerp(r(b), t[0])));
+        zip_map(a, b, out, |a, b| o::<T>(r(a).slerp(r(b), t[0].widen())));
     }
 }
 
@@ -200,9 +231,9 @@ pub fn nlerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     let pick = |s: &[Q<T>], i: usize| if s.len() == 1 { s[0] } else { s[i] };
     if t.len() == n && n != 1 {
         let idx: Vec<usize> = (0..n).collect();
-        map(&idx, out, |&i| o(r(&pick(a, i)).nlerp(r(&pick(b, i)), t[i])));
+        map(&idx, out, |&i| o::<T>(r(&pick(a, i)).nlerp(r(&pick(b, i)), t[i].widen())));
     } else {
-        zip_map(a, b, out, |a, b| o(r(a).nlerp(r(b), t[0])));
+        zip_map(a, b, out, |a, b| o::<T>(r(a).nlerp(r(b), t[0].widen())));
     }
 }
 

@@ -55,6 +55,18 @@ pub fn polar3<T: Real>(m: &M3<T>) -> Result<M3<T>> {
     Ok(x)
 }
 
+/// One Newton–Schulz step toward the orthogonal polar factor: `X (3I − XᵀX) / 2`.
+#[inline(always)]
+fn newton_schulz<T: Real>(x: &M3<T>) -> M3<T> {
+    let col = |i: usize, j: usize| x[0][i] * x[0][j] + x[1][i] * x[1][j] + x[2][i] * x[2][j];
+    let h = T::c(0.5);
+    let t = T::c(1.5);
+    // (3I − G)/2 with G = XᵀX symmetric.
+    let (g01, g02, g12) = (-h * col(0, 1), -h * col(0, 2), -h * col(1, 2));
+    let p = [[t - h * col(0, 0), g01, g02], [g01, t - h * col(1, 1), g12], [g02, g12, t - h * col(2, 2)]];
+    core::array::from_fn(|i| core::array::from_fn(|j| x[i][0] * p[0][j] + x[i][1] * p[1][j] + x[i][2] * p[2][j]))
+}
+
 fn frob<T: Real>(m: &M3<T>) -> T {
     let mut s = T::zero();
     for r in m {
@@ -79,10 +91,11 @@ fn inverse_transpose<T: Real>(m: &M3<T>) -> Result<M3<T>> {
     ])
 }
 
-/// How far from orthogonal a matrix may be and still be read as is, without projection.
-fn orthogonal_tol<T: Real>() -> T {
+/// How far from orthogonal a matrix of data precision `data_eps` may be and still be
+/// read as is, without projection.
+fn orthogonal_tol<T: Real>(data_eps: T) -> T {
     // f64: 1e-12, as scipy's check; f32: a few ulps above rounding noise.
-    if T::eps() < T::c(1e-10) {
+    if data_eps < T::c(1e-10) {
         T::c(1e-12)
     } else {
         T::c(1e-6)
@@ -167,6 +180,15 @@ impl<T: Real> UnitQuaternion<T> {
     /// assert!(UnitQuaternion::<f64>::try_from_matrix(&reflection).is_err());
     /// ```
     pub fn try_from_matrix(m: &M3<T>) -> Result<Self> {
+        Self::try_from_matrix_of(m, T::eps())
+    }
+
+    /// [`try_from_matrix`](Self::try_from_matrix) for a matrix read from data of precision
+    /// `data_eps` and computed in `T` (the batch kernels compute float32 data in f64): the
+    /// singularity and orthogonality thresholds follow the data, so a float32 matrix
+    /// orthogonal to its own rounding is read directly, not projected.
+    pub fn try_from_matrix_of(m: &M3<T>, data_eps: T) -> Result<Self> {
+        let data_eps = data_eps.max(T::eps());
         if !m.iter().flatten().all(|v| v.is_finite()) {
             return Err(Error::NonFinite { what: "matrix" });
         }
@@ -181,11 +203,21 @@ impl<T: Real> UnitQuaternion<T> {
             *v = *v / big;
         }
         let det_unit = det3(&unit);
-        if !(det_unit > T::c(64.0) * T::eps()) {
+        if !(det_unit > T::c(64.0) * data_eps) {
             return Err(Error::NotProperRotation { det: det.to_f64().unwrap_or(f64::NAN) });
         }
-        if orthogonality_residual(m) <= orthogonal_tol() {
-            return Ok(Self::from_matrix_unchecked(m));
+        let residual = orthogonality_residual(m);
+        if residual <= orthogonal_tol(data_eps) {
+            if residual <= T::c(2.0) * T::eps() {
+                return Ok(Self::from_matrix_unchecked(m));
+            }
+            // Near-orthogonal: Shepperd's formulas read the perturbation linearly, which
+            // measured 1.6e3 eps against the polar factor for matrices 1e-13 off
+            // orthogonal (scipy the same). One Newton–Schulz step X(3I − XᵀX)/2 (Higham,
+            // *Functions of Matrices*, 2008, §8.3) squares the residual, 1e-13 → 1e-26;
+            // float32 data read in f64 (residual ≤ 1e-6) are left 1e-12 off, far below
+            // their own rounding.
+            return Ok(Self::from_matrix_unchecked(&newton_schulz(m)));
         }
         // Scale to det 1 first so that tiny or huge matrices do not under/overflow the iteration.
         let s = det_unit.cbrt();
@@ -200,7 +232,7 @@ impl<T: Real> UnitQuaternion<T> {
         if !q.0.is_finite() {
             // The Newton iteration over/underflowed: the matrix is too ill-conditioned for
             // this precision (seen in f32 with condition numbers ~1e36). An error, not NaN.
-            return Err(Error::NotOrthogonal { residual: orthogonality_residual(m).to_f64().unwrap_or(f64::NAN), tol: orthogonal_tol::<T>().to_f64().unwrap_or(0.0) });
+            return Err(Error::NotOrthogonal { residual: orthogonality_residual(m).to_f64().unwrap_or(f64::NAN), tol: orthogonal_tol(data_eps).to_f64().unwrap_or(0.0) });
         }
         Ok(q)
     }
