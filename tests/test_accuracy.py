@@ -4,6 +4,7 @@ The reference is mpmath at 50 digits; errors are in units of the output dtype's 
 (see benchmarks/accuracy.py for the measures). Targets:
 
 - float64, every operation on uniform random rotations: rotkit within 4 eps;
+- float32, every operation and input set: within 1 eps (computed in f64, rounded once);
 - the Euler round trip (as_euler then from_euler) within 4 eps near gimbal lock, in
   every one of the 24 conventions, float64 and float32;
 - rotkit's max error no worse than scipy's in any float64 cell where scipy's own error
@@ -47,6 +48,17 @@ def test_accuracy_euler_round_trip_near_gimbal_lock_within_4_eps(cells, dt):
     c = cells[("euler round trip", "gimbal lock")]
     worst = c.stats("rotkit", dt)[0]
     assert worst <= 4.0, f"{dt}: {worst:.3g} eps (seq {_where(c, 'rotkit', dt)})"
+
+
+def test_accuracy_float32_within_1_eps_everywhere(cells):
+    """float32 data are computed in f64 and rounded once, so every float32 result is
+    within about half an ulp; float32 arithmetic measured 1.1 to 2.7 eps in these cells."""
+    bad = {
+        f"{op} / {name}": c.stats("rotkit", "f32")[0]
+        for (op, name), c in cells.items()
+        if c.stats("rotkit", "f32")[0] > 1.0
+    }
+    assert not bad, f"rotkit float32 max error above 1 eps: {bad}"
 
 
 def test_accuracy_no_worse_than_scipy_float64(cells):
