@@ -177,11 +177,11 @@ class Quaternion:
             a, b = self._q, other._q
             # Fast paths: equal shapes and dtypes need no broadcasting or casting, and
             # _rk takes (..., 4) arrays as they are (copying only strided ones).
-            # Row 0 of the (1, 4) result is cheaper than a reshape for one quaternion.
+            # One quaternion each: _rk returns shape (4,) for (4,) inputs.
             if a.dtype is b.dtype:
                 if a.ndim == 1 and b.ndim == 1:
                     q = _new(Quaternion)
-                    q._q = _rk.quat_mul(a, b)[0]
+                    q._q = _rk.quat_mul(a, b)
                     return q
                 if a.shape == b.shape:
                     return _wrap(_rk.quat_mul(a, b).reshape(a.shape))
@@ -279,7 +279,8 @@ class Quaternion:
         """The conjugate ``w − x i − y j − z k``."""
         a = self._q
         q = _new(Quaternion)
-        q._q = _rk.quat_conj(a)[0] if a.ndim == 1 else _rk.quat_conj(a).reshape(a.shape)
+        r = _rk.quat_conj(a)
+        q._q = r if a.ndim <= 2 else r.reshape(a.shape)
         return q
 
     conjugate = conj

@@ -100,7 +100,8 @@ class Rotation:
         q = as_real(quat, "quat")
         last_dim(q, 4, "quat", "quaternions")
         if normalize:
-            self._quat = _rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape)
+            r = _rk.so3_from_quat(q, bool(scalar_first))
+            self._quat = r if q.ndim <= 2 else r.reshape(q.shape)
         else:
             q = q[..., [1, 2, 3, 0]] if scalar_first else q
             self._quat = np.array(q, copy=True)
@@ -111,9 +112,13 @@ class Rotation:
         """From quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z`` with
         ``scalar_first=True``), normalized. ValueError on a zero or non-finite one."""
         q = as_real(quat, "quat")
-        if q.ndim == 0 or q.shape[-1] != 4:
+        nd = q.ndim
+        if nd == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
-        return _wrap(_rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape))
+        # _rk gives (4,) for (4,) and (n, 4) for (n, 4): a reshape (a NumPy view, a
+        # fifth of a single-rotation call) only for more leading dimensions.
+        r = _rk.so3_from_quat(q, bool(scalar_first))
+        return _wrap(r if nd <= 2 else r.reshape(q.shape))
 
     @staticmethod
     def from_matrix(matrix, *, assume_valid: bool = False) -> "Rotation":
@@ -135,7 +140,8 @@ class Rotation:
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
-        return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
+        r = _rk.so3_from_rotvec(v)
+        return _wrap(r if v.ndim <= 2 else r.reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
     def from_mrp(mrp) -> "Rotation":
@@ -143,7 +149,8 @@ class Rotation:
         p = as_real(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
-        return _wrap(_rk.so3_from_mrp(p).reshape(p.shape[:-1] + (4,)))
+        r = _rk.so3_from_mrp(p)
+        return _wrap(r if p.ndim <= 2 else r.reshape(p.shape[:-1] + (4,)))
 
     @staticmethod
     def from_euler(seq: str, angles, degrees: bool = False) -> "Rotation":
@@ -250,7 +257,8 @@ class Rotation:
         q = self._quat
         if not canonical and not scalar_first:
             return q.copy()
-        return _rk.so3_to_quat(q, bool(canonical), bool(scalar_first)).reshape(q.shape)
+        r = _rk.so3_to_quat(q, bool(canonical), bool(scalar_first))
+        return r if q.ndim <= 2 else r.reshape(q.shape)
 
     def as_matrix(self, out=None) -> np.ndarray:
         """Rotation matrices, shape ``(..., 3, 3)``, into ``out`` if given (same shape and dtype,
@@ -265,12 +273,14 @@ class Rotation:
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors, shape ``(..., 3)``, with angle in [0, π]."""
         q = self._quat
-        return angles_out(_rk.so3_to_rotvec(q).reshape(q.shape[:-1] + (3,)), degrees)
+        r = _rk.so3_to_rotvec(q)
+        return angles_out(r if q.ndim <= 2 else r.reshape(q.shape[:-1] + (3,)), degrees)
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues parameters, shape ``(..., 3)``, of norm ≤ 1."""
         q = self._quat
-        return _rk.so3_to_mrp(q).reshape(q.shape[:-1] + (3,))
+        r = _rk.so3_to_mrp(q)
+        return r if q.ndim <= 2 else r.reshape(q.shape[:-1] + (3,))
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
         """Euler angles for a 3-axis ``seq``, shape ``(..., 3)``, by Bernardes & Viollet (2022).
@@ -314,7 +324,7 @@ class Rotation:
         q = self._quat
         if out is None and q.ndim == 1 and type(vectors) is np.ndarray and vectors.shape == (3,) and vectors.dtype is q.dtype:
             # One rotation, one vector: straight to the kernel (which checks finiteness).
-            return _rk.so3_apply(q, vectors, bool(inverse))[0]
+            return _rk.so3_apply(q, vectors, bool(inverse))
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
@@ -341,7 +351,7 @@ class Rotation:
         if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
             # One rotation each: the common case in control loops, kept to one call.
             r = object.__new__(Rotation)
-            r._quat = _rk.so3_compose(a, b)[0]
+            r._quat = _rk.so3_compose(a, b)
             return r
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
@@ -355,7 +365,8 @@ class Rotation:
         """The inverse rotations."""
         q = self._quat
         r = object.__new__(Rotation)
-        r._quat = _rk.so3_inverse(q).reshape(q.shape)
+        res = _rk.so3_inverse(q)
+        r._quat = res if q.ndim <= 2 else res.reshape(q.shape)
         return r
 
     def __pow__(self, n, modulus=None) -> "Rotation":

@@ -35,6 +35,26 @@ pub fn output<'py, T: Element>(py: Python<'py>, n: usize, k: usize) -> Bound<'py
     unsafe { PyArray2::<T>::new(py, [n, k], false) }
 }
 
+/// The output of the fast helpers: `(n, K)`, or `(K,)` when every input was a single
+/// 1-D row, so that one rotation in gives one out with no `[0]` or reshape in Python
+/// (each costs a NumPy view, about a fifth of a single-rotation call).
+fn output_for<'py, T: Element>(py: Python<'py>, single: bool, n: usize, k: usize) -> Bound<'py, PyArrayDyn<T>> {
+    let dims: &[usize] = if single { &[k] } else { &[n, k] };
+    // SAFETY: the caller's kernel writes every element before the array is exposed;
+    // on failure the array is dropped unread.
+    unsafe { PyArrayDyn::<T>::new(py, dims, false) }
+}
+
+/// The rows of an array that [`output_for`] has just made. Nothing else can refer to
+/// it yet, so no borrow needs registering.
+#[allow(clippy::mut_from_ref)] // sound: see SAFETY below; the array is private to this call
+fn fresh_rows_dyn<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArrayDyn<T>>) -> &'a mut [[T; K]] {
+    // SAFETY: `out` was allocated by this crate a moment ago, C-contiguous and aligned,
+    // and has not been handed to Python: this is the only reference to its data.
+    let s = unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous");
+    s.as_chunks_mut::<K>().0
+}
+
 /// A caller-provided `(n, K)` output (`out=`), checked for shape and contiguity.
 pub fn output_given<'py, T: Element>(arg: &str, a: &Bound<'py, PyAny>, n: usize, k: usize) -> PyResult<PyReadwriteArray2<'py, T>> {
     let arr = a
@@ -84,7 +104,7 @@ pub fn unary<'py, T: Float, const I: usize, const O: usize>(
     arg: &str,
     a: &Bound<'py, PyAny>,
     f: impl FnOnce(&[[T; I]], &mut [[T; O]]) + Send,
-) -> PyResult<Bound<'py, PyArray2<T>>> {
+) -> PyResult<Bound<'py, PyAny>> {
     try_unary(py, arg, a, |i, o| {
         f(i, o);
         Ok(())
@@ -100,11 +120,11 @@ pub fn try_unary<'py, T: Float, const I: usize, const O: usize>(
     arg: &str,
     a: &Bound<'py, PyAny>,
     f: impl FnOnce(&[[T; I]], &mut [[T; O]]) -> Result<(), Fail> + Send,
-) -> PyResult<Bound<'py, PyArray2<T>>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let a = In::<T>::new(arg, a, I)?;
     let n = a.n;
-    let out = output::<T>(py, n, O);
-    let o = fresh_rows::<T, O>(&out);
+    let out = output_for::<T>(py, a.single, n, O);
+    let o = fresh_rows_dyn::<T, O>(&out);
     if n < DETACH_MIN {
         f(a.rows::<I>(), o).map_err(|e| crate::errors::batch_error(arg, e))?;
     } else {
@@ -112,7 +132,7 @@ pub fn try_unary<'py, T: Float, const I: usize, const O: usize>(
         let x = g.as_slice().expect("contiguity was checked in In::new").as_chunks::<I>().0;
         py.detach(|| f(x, o)).map_err(|e| crate::errors::batch_error(arg, e))?;
     }
-    Ok(out)
+    Ok(out.into_any())
 }
 
 /// Checks that two batch lengths broadcast (equal, or one of them 1) and returns the result length.
@@ -136,12 +156,12 @@ pub fn binary<'py, T: Float, const A: usize, const B: usize, const O: usize>(
     (arg_a, a): (&str, &Bound<'py, PyAny>),
     (arg_b, b): (&str, &Bound<'py, PyAny>),
     f: impl FnOnce(&[[T; A]], &[[T; B]], &mut [[T; O]]) + Send,
-) -> PyResult<Bound<'py, PyArray2<T>>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let a = In::<T>::new(arg_a, a, A)?;
     let b = In::<T>::new(arg_b, b, B)?;
     let n = broadcast_len((arg_a, arg_b), a.n, b.n)?;
-    let out = output::<T>(py, n, O);
-    let o = fresh_rows::<T, O>(&out);
+    let out = output_for::<T>(py, a.single && b.single, n, O);
+    let o = fresh_rows_dyn::<T, O>(&out);
     if n < DETACH_MIN {
         f(a.rows::<A>(), b.rows::<B>(), o);
     } else {
@@ -150,7 +170,7 @@ pub fn binary<'py, T: Float, const A: usize, const B: usize, const O: usize>(
         let y = gb.as_slice().expect("contiguity was checked in In::new").as_chunks::<B>().0;
         py.detach(|| f(x, y, o));
     }
-    Ok(out)
+    Ok(out.into_any())
 }
 
 /// A checked input of the fast helpers: an array of `T` with shape `(..., k)`,
@@ -166,6 +186,8 @@ pub struct In<'py, T: Element> {
     arr: Bound<'py, PyArrayDyn<T>>,
     /// Rows of `k`: the product of the leading dimensions.
     pub n: usize,
+    /// A single 1-D row of shape `(k,)`.
+    pub single: bool,
 }
 
 impl<'py, T: Element> In<'py, T> {
@@ -184,7 +206,8 @@ impl<'py, T: Element> In<'py, T> {
             arr.call_method0("copy")?.cast_into::<PyArrayDyn<T>>().map_err(PyErr::from)?
         };
         let n = arr.len() / k;
-        Ok(In { arr, n })
+        let single = arr.ndim() == 1;
+        Ok(In { arr, n, single })
     }
 
     /// The rows, unborrowed: only for inputs below [`DETACH_MIN`], with the GIL held
@@ -200,16 +223,6 @@ impl<'py, T: Element> In<'py, T> {
     pub fn borrow(&self, arg: &str) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
         self.arr.try_readonly().map_err(|_| bad_array(arg, "an array not being written elsewhere"))
     }
-}
-
-/// The rows of an array that [`output`] has just made. Nothing else can refer to it
-/// yet, so no borrow needs registering.
-#[allow(clippy::mut_from_ref)] // sound: see SAFETY below; the array is private to this call
-pub(crate) fn fresh_rows<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArray2<T>>) -> &'a mut [[T; K]] {
-    // SAFETY: `out` was allocated by this crate a moment ago, C-contiguous and aligned,
-    // and has not been handed to Python: this is the only reference to its data.
-    let s = unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous");
-    s.as_chunks_mut::<K>().0
 }
 
 /// The memory traffic of a kernel that does no arithmetic, for the benchmark's

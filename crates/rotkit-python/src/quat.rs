@@ -1,7 +1,6 @@
 //! Bindings of `rotkit::batch::quat`: general quaternions, `[w, x, y, z]` rows.
 
 use crate::marshal::{binary, is_f32, try_unary, unary, Float};
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use rotkit::batch::quat as k;
 use rotkit::Quaternion;
@@ -17,34 +16,34 @@ macro_rules! float_fn {
 }
 pub(crate) use float_fn;
 
-fn mul<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn mul<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 4, 4, 4>(py, ("p", a), ("q", b), k::mul_wxyz)
 }
-fn conj<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn conj<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 4>(py, "q", a, k::conj_wxyz)
 }
-fn norm<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn norm<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 1>(py, "q", a, |i, o| k::norm_wxyz(i, o.as_flattened_mut()))
 }
-fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 4, 4>(py, "q", a, k::inverse_wxyz)
 }
-fn normalize<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn normalize<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 4, 4>(py, "q", a, k::normalize_wxyz)
 }
-fn exp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn exp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 4>(py, "q", a, k::exp_wxyz)
 }
-fn log<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn log<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 4>(py, "q", a, k::log_wxyz)
 }
-fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 4, 1, 4>(py, ("q", a), ("t", t), |q, t, o| k::powf_wxyz(q, t.as_flattened(), o))
 }
-fn left_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn left_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 16>(py, "q", a, k::left_matrix_wxyz)
 }
-fn right_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn right_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 16>(py, "q", a, k::right_matrix_wxyz)
 }
 

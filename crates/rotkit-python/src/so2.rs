@@ -2,30 +2,29 @@
 
 use crate::marshal::{binary, is_f32, try_unary, unary, Float};
 use crate::quat::float_fn;
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use rotkit::batch::so2 as k;
 
-fn from_angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn from_angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 1, 2>(py, "angle", a, |i, o| k::from_angle(i.as_flattened(), o))
 }
-fn from_complex<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn from_complex<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 2, 2>(py, "z", a, k::from_complex)
 }
-fn angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn angle<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 2, 1>(py, "r", a, |i, o| k::angle(i, o.as_flattened_mut()))
 }
-fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 2, 2, 2>(py, ("self", a), ("other", b), k::compose)
 }
-fn apply<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn apply<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 2, 2, 2>(py, ("rotations", a), ("points", b), k::apply)
 }
-fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 2, 1, 2>(py, ("rotations", a), ("t", t), |r, t, o| k::powf(r, t.as_flattened(), o))
 }
 
-fn matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 2, 4>(py, "z", a, k::matrix)
 }
 
@@ -40,7 +39,7 @@ float_fn!(so2_powf, powf, (r, t));
 /// From `(n, 4)` row-major 2×2 matrices; those within `tol` of orthogonal are projected.
 #[pyfunction]
 fn so2_from_matrix<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, m: &Bound<'py, PyAny>, tol: f64) -> PyResult<Bound<'py, PyAny>> {
         try_unary::<T, 4, 2>(py, "matrix", m, |i, o| k::from_matrix(i, T::c(tol), o))
     }
     Ok(if is_f32(m) { imp::<f32>(py, m, tol)?.into_any() } else { imp::<f64>(py, m, tol)?.into_any() })

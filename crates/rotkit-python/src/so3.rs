@@ -5,18 +5,18 @@ use crate::marshal::{
     binary, broadcast_len, input, is_f32, output, output_given, rows, rows_mut, run, try_unary, unary, Float,
 };
 use crate::quat::float_fn;
-use numpy::{PyArray2, PyArrayMethods};
+use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 use rotkit::batch::so3 as k;
 use rotkit::EulerSeq;
 
-fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn compose<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 4, 4, 4>(py, ("self", a), ("other", b), k::compose)
 }
-fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 4>(py, "quat", a, k::inverse)
 }
-fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     // scipy's wording, which its own tests match on, in front of the core's message.
     try_unary::<T, 9, 4>(py, "matrix", a, |m, o| {
         k::from_matrix(m, o).map_err(|(i, e)| match e {
@@ -30,25 +30,25 @@ fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResul
         })
     })
 }
-fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
 }
-fn to_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn to_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 3>(py, "quat", a, k::to_rotvec)
 }
-fn from_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn from_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 3, 4>(py, "mrp", a, k::from_mrp)
 }
-fn to_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn to_mrp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 3>(py, "quat", a, k::to_mrp)
 }
-fn magnitude<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn magnitude<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 1>(py, "quat", a, |i, o| k::magnitude(i, o.as_flattened_mut()))
 }
-fn angle_to<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn angle_to<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 4, 4, 1>(py, ("self", a), ("other", b), |a, b, o| k::angle_to(a, b, o.as_flattened_mut()))
 }
-fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     binary::<T, 4, 1, 4>(py, ("self", a), ("t", t), |q, t, o| k::powf(q, t.as_flattened(), o))
 }
 
@@ -72,7 +72,7 @@ macro_rules! dispatch {
 /// Normalizes `(n, 4)` quaternions into rotations stored `[x, y, z, w]`.
 #[pyfunction]
 fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyAny>> {
         try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
     }
     dispatch!(q, imp(py, q, scalar_first))
@@ -81,7 +81,7 @@ fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool
 /// The stored quaternions, optionally canonical and/or scalar first.
 #[pyfunction]
 fn so3_to_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, canonical: bool, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, c: bool, sf: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, c: bool, sf: bool) -> PyResult<Bound<'py, PyAny>> {
         unary::<T, 4, 4>(py, "quat", q, |i, o| k::to_quat(i, c, sf, o))
     }
     dispatch!(q, imp(py, q, canonical, scalar_first))
@@ -162,7 +162,7 @@ fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
 /// From `(n, len(seq))` Euler angles in radians.
 #[pyfunction]
 fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let f = |i: &[T], o: &mut [[T; 4]]| k::from_euler(&s, i, o);
         match s.len() {
             1 => try_unary::<T, 1, 4>(py, "angles", a, |i, o| f(i.as_flattened(), o)),
@@ -200,7 +200,7 @@ fn so3_to_euler<'py>(py: Python<'py>, seq: &str, q: &Bound<'py, PyAny>) -> PyRes
 /// From Davenport angles: `axes` `(m, 9)` (three unit axes per row, m = 1 or n), angles `(n, 3)`.
 #[pyfunction]
 fn so3_from_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: bool, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         binary::<T, 9, 3, 4>(py, ("axes", axes), ("angles", a), |ax, an, o| {
             let ax: &[[[T; 3]; 3]] = as_axes(ax);
             k::from_davenport(ax, i, an, o)
@@ -244,7 +244,7 @@ fn as_axes<T: Float>(ax: &[[T; 9]]) -> &[[[T; 3]; 3]] {
 /// Slerp from `a` to `b` at `t`; each of length 1 or n.
 #[pyfunction]
 fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, normalized_linear: bool) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, nl: bool) -> PyResult<Bound<'py, PyArray2<T>>> {
+    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, nl: bool) -> PyResult<Bound<'py, PyAny>> {
         let (aa, ba, ta) = (input::<T>("self", a, 4)?, input::<T>("other", b, 4)?, input::<T>("t", t, 1)?);
         let (x, y, tt) = (rows::<T, 4>(&aa), rows::<T, 4>(&ba), rows::<T, 1>(&ta).as_flattened());
         let n = broadcast_len(("self", "other"), x.len(), y.len())?;
@@ -255,7 +255,7 @@ fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>,
             let o = rows_mut::<T, 4>(&mut w);
             run(py, n, || if nl { k::nlerp(x, y, tt, o) } else { k::slerp(x, y, tt, o) });
         }
-        Ok(out)
+        Ok(out.into_any())
     }
     dispatch!(a, imp(py, a, b, t, normalized_linear))
 }
