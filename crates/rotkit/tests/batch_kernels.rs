@@ -8,6 +8,7 @@ mod common;
 
 use common::*;
 use rotkit::batch::{self, PAR_MIN};
+use rotkit::so3::mat_vec;
 use rotkit::{EulerSeq, Quaternion, Real, UnitQuaternion};
 
 /// Fixed-seed inputs: splitmix64, so the test is the same on every run.
@@ -62,7 +63,12 @@ macro_rules! batch_laws {
             (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(4.0 * x))).collect()
         }
 
-        /// A stored rotation as the kernels read it: widened, and for float32 data made
+        /// A stored rotation in `T` (compose and apply compute in `T`).
+        fn rot_t(a: &[T; 4]) -> UnitQuaternion<T> {
+            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+        }
+
+        /// A stored rotation as the other kernels read it: widened, and for float32 data made
         /// unit in f64 by one Newton step.
         fn rot(a: &[T; 4]) -> UnitQuaternion<W> {
             let q = Quaternion::from_xyzw(wd(*a));
@@ -96,14 +102,14 @@ macro_rules! batch_laws {
                 let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5));
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::compose(&a, &b, &mut q);
-                assert!((0..n).all(|i| q[i] == sq(rot(&a[i]) * rot(&b[i]))), "compose, n = {n}");
+                assert!((0..n).all(|i| q[i] == (rot_t(&a[i]) * rot_t(&b[i])).quaternion().to_xyzw()), "compose, n = {n}");
                 let mut w = vec![[T::zero(); 3]; n];
                 batch::so3::apply(&a, &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == st(rot(&a[i]).rotate(wd(v[i])))), "apply, n = {n}");
+                assert!((0..n).all(|i| w[i] == rot_t(&a[i]).rotate(v[i])), "apply, n = {n}");
                 batch::so3::apply(&a, &v, true, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == st(rot(&a[i]).inverse_rotate(wd(v[i])))), "apply inverse, n = {n}");
+                assert!((0..n).all(|i| w[i] == rot_t(&a[i]).inverse_rotate(v[i])), "apply inverse, n = {n}");
                 batch::so3::apply(&a[..1], &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == st(rot(&a[0]).rotate(wd(v[i])))), "apply broadcast, n = {n}");
+                assert!((0..n).all(|i| w[i] == if n == 1 { rot_t(&a[0]).rotate(v[i]) } else { mat_vec(&rot(&a[0]).to_matrix().map(|r| st(r)), v[i]) }), "apply broadcast, n = {n}");
             }
         }
 

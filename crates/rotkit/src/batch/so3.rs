@@ -33,6 +33,11 @@ fn r<T: Real>(a: &Q<T>) -> UnitQuaternion<W<T>> {
         UnitQuaternion::new_unchecked(q)
     }
 }
+/// A stored rotation as it is, in `T` (for the kernels computed in `T`).
+#[inline(always)]
+fn rn<T: Real>(a: &Q<T>) -> UnitQuaternion<T> {
+    UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+}
 /// A wide rotation, rounded for storage.
 #[inline(always)]
 fn o<T: Real>(u: UnitQuaternion<W<T>>) -> Q<T> {
@@ -78,8 +83,14 @@ pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &m
 }
 
 /// Compositions `a[i] * b[i]` (first `b`, then `a`), broadcasting length 1.
+///
+/// Computed in `T` itself, not widened: issue 5 asks for float32 compose and apply in
+/// float32 at 1.5× the speed of float64, and the widened float32 kernel measured
+/// slower than float64 (5.3 against 4.6 ns per element: its f64 arithmetic does not
+/// vectorize over the interleaved rows, so it is no longer memory-bound). The
+/// float32 result is then 1–2 float32 ulps off, not half an ulp (docs/accuracy.md).
 pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-    zip_map(a, b, out, |a, b| o::<T>(r(a) * r(b)));
+    zip_map(a, b, out, |a, b| (rn(a) * rn(b)).quaternion().to_xyzw());
 }
 
 /// Inverses (conjugates).
@@ -90,19 +101,22 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 /// Vectors turned by the rotations (or by their inverses), broadcasting length 1.
 /// Errors, before writing anything, at the first vector with a NaN or inf: turning it
 /// would give a NaN vector that looks like a result.
+///
+/// Computed in `T`, as [`compose`] is and for the same reason; one rotation for many
+/// vectors builds its matrix once, widened, and rounds it to `T`.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
     first_non_finite(v, "vector")?;
     if q.len() == 1 && v.len() != 1 {
         // One rotation for many vectors: build its matrix once.
         let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
-        let m = r0.to_matrix();
-        map(v, out, |v| nv::<T>(mat_vec(&m, wv(v))));
+        let m = r0.to_matrix().map(|row| row.map(T::narrow));
+        map(v, out, |v| mat_vec(&m, *v));
         return Ok(());
     }
     if inverse {
-        zip_map(q, v, out, |a, v| nv::<T>(r(a).inverse_rotate(wv(v))));
+        zip_map(q, v, out, |a, v| rn(a).inverse_rotate(*v));
     } else {
-        zip_map(q, v, out, |a, v| nv::<T>(r(a).rotate(wv(v))));
+        zip_map(q, v, out, |a, v| rn(a).rotate(*v));
     }
     Ok(())
 }
