@@ -72,7 +72,7 @@ pub fn sinc<T: Real>(x: T) -> T {
 }
 
 /// `hypot` of four numbers without overflow or underflow: the scale is the largest magnitude.
-#[inline]
+#[inline(always)]
 pub fn norm4<T: Real>(a: T, b: T, c: T, d: T) -> T {
     let n2 = a * a + b * b + c * c + d * d;
     // Fast path: no overflow, and squares that fell into the subnormal range carry an

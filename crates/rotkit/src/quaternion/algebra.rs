@@ -104,14 +104,14 @@ impl<T: Real> Quaternion<T> {
     /// assert!(Quaternion::<f64>::zero().try_normalize().is_err());
     /// assert_eq!(Quaternion::new(0.0, 0.0, 2.0, 0.0).try_normalize().unwrap(), Quaternion::j());
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn try_normalize(self) -> Result<Self> {
         self.check("quaternion")?;
         Ok(self.normalize())
     }
 
     /// Errors for a non-finite or zero quaternion, naming it `what`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn check(self, what: &'static str) -> Result<()> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what });
