@@ -116,6 +116,8 @@ fn so3_apply<'py>(
         let n = broadcast_len(("rotations", "vectors"), x.len(), y.len())?;
         let mut w = output_given::<T>("out", out, n, 3)?;
         let o = rows_mut::<T, 3>(&mut w);
+        // Nothing may be written into `out=` for bad input: check before the kernel.
+        k::check_vectors(y).map_err(|e| batch_error("vectors", e))?;
         run(py, n, || k::apply(x, y, inv, o)).map_err(|e| batch_error("vectors", e))?;
         Ok(out.clone())
     }

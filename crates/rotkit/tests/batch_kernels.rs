@@ -230,11 +230,34 @@ mod with_f64 {
 
 /// Regression: a NaN vector used to come out of `apply` as a NaN "result".
 #[test]
-fn apply_rejects_non_finite_vectors_before_writing() {
+fn apply_rejects_non_finite_vectors() {
     let q = [[0.0, 0.0, 0.0, 1.0_f64]];
     let v = [[1.0, 2.0, 3.0], [f64::NAN, 0.0, 0.0], [f64::INFINITY, 0.0, 0.0]];
     let mut out = [[7.0; 3]; 3];
     let err = batch::so3::apply(&q, &v, false, &mut out).unwrap_err();
     assert_eq!(err.0, 1);
-    assert_eq!(out, [[7.0; 3]; 3], "nothing is written on failure");
+    assert!(matches!(err.1, rotkit::Error::NonFinite { .. }));
+    // The read-only check, for callers that must not write anything.
+    assert_eq!(batch::so3::check_vectors(&v).unwrap_err().0, 1);
+    // N rotations with N vectors, the bad one deep in the parallel range.
+    let n = 1 << 17;
+    let qs = vec![[0.0, 0.0, 0.5_f64.sqrt(), 0.5_f64.sqrt()]; n];
+    let mut vs = vec![[1.0, 2.0, 3.0_f64]; n];
+    vs[n - 5][2] = f64::NEG_INFINITY;
+    vs[n - 2][0] = f64::NAN;
+    let mut out = vec![[0.0; 3]; n];
+    assert_eq!(batch::so3::apply(&qs, &vs, false, &mut out).unwrap_err().0, n - 5);
+    assert_eq!(batch::so3::apply(&qs[..1], &vs, true, &mut out).unwrap_err().0, n - 5);
+}
+
+/// A finite vector whose turned image overflows is an error, not an inf "result".
+#[test]
+fn apply_rejects_a_vector_that_overflows_when_turned() {
+    let h = 0.5_f64.sqrt();
+    let q = [[0.0, 0.0, (0.5 * (1.0 - h)).sqrt(), (0.5 * (1.0 + h)).sqrt()]]; // 45° about z
+    let v = [[1.0, 1.0, 0.0], [1.5e308, 1.5e308, 0.0]];
+    let mut out = [[0.0; 3]; 2];
+    let (i, e) = batch::so3::apply(&q, &v, false, &mut out).unwrap_err();
+    assert_eq!(i, 1);
+    assert!(matches!(e, rotkit::Error::Invalid(_)), "{e}");
 }

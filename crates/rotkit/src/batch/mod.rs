@@ -186,6 +186,108 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
     }
 }
 
+/// [`map`], then the index of the first output row for which `bad` holds.
+///
+/// The check runs chunk by chunk right after each chunk is written, while it is still
+/// in cache, so it costs no second pass over memory (a separate pre-pass over the
+/// input measured 1.5× the traffic of the op). On `Some(i)`, `out` is written and
+/// must be discarded.
+pub fn map_check<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync, bad: impl Fn(&O) -> bool + Sync) -> Option<usize> {
+    assert_eq!(inp.len(), out.len(), "map_check: input and output lengths differ");
+    let run = |base: usize, o: &mut [O], i: &[I]| -> Option<usize> {
+        let mut k = base;
+        for (oc, ic) in o.chunks_mut(CHUNK).zip(i.chunks(CHUNK)) {
+            for (o, i) in oc.iter_mut().zip(ic) {
+                *o = f(i);
+            }
+            if let Some(j) = oc.iter().position(&bad) {
+                return Some(k + j);
+            }
+            k += oc.len();
+        }
+        None
+    };
+    let mut head = None;
+    let (p, split) = probe(inp.len(), |p| head = run(0, &mut out[..p], &inp[..p]));
+    if head.is_some() {
+        return head;
+    }
+    let (out, inp) = (&mut out[p..], &inp[p..]);
+    if split {
+        pool().install(|| {
+            out.par_chunks_mut(CHUNK)
+                .zip(inp.par_chunks(CHUNK))
+                .enumerate()
+                .filter_map(|(c, (o, i))| run(p + c * CHUNK, o, i))
+                .min()
+        })
+    } else {
+        run(p, out, inp)
+    }
+}
+
+/// [`zip_map`] (with its broadcasting), then the first output row for which `bad`
+/// holds, checked as in [`map_check`].
+pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
+    a: &[A],
+    b: &[B],
+    out: &mut [O],
+    f: impl Fn(&A, &B) -> O + Sync,
+    bad: impl Fn(&O) -> bool + Sync,
+) -> Option<usize> {
+    let n = out.len();
+    assert!(
+        (a.len() == n || a.len() == 1) && (b.len() == n || b.len() == 1),
+        "zip_map_check: operand lengths {} and {} do not broadcast to {}",
+        a.len(),
+        b.len(),
+        n
+    );
+    match (a.len() == n, b.len() == n) {
+        (true, true) => {
+            let run = |base: usize, o: &mut [O], a: &[A], b: &[B]| -> Option<usize> {
+                let mut k = base;
+                for ((oc, ac), bc) in o.chunks_mut(CHUNK).zip(a.chunks(CHUNK)).zip(b.chunks(CHUNK)) {
+                    for ((o, a), b) in oc.iter_mut().zip(ac).zip(bc) {
+                        *o = f(a, b);
+                    }
+                    if let Some(j) = oc.iter().position(&bad) {
+                        return Some(k + j);
+                    }
+                    k += oc.len();
+                }
+                None
+            };
+            let mut head = None;
+            let (p, split) = probe(n, |p| head = run(0, &mut out[..p], &a[..p], &b[..p]));
+            if head.is_some() {
+                return head;
+            }
+            let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
+            if split {
+                pool().install(|| {
+                    out.par_chunks_mut(CHUNK)
+                        .zip(a.par_chunks(CHUNK))
+                        .zip(b.par_chunks(CHUNK))
+                        .enumerate()
+                        .filter_map(|(c, ((o, a), b))| run(p + c * CHUNK, o, a, b))
+                        .min()
+                })
+            } else {
+                run(p, out, a, b)
+            }
+        }
+        (true, false) => map_check(a, out, |a| f(a, &b[0]), bad),
+        (false, true) => map_check(b, out, |b| f(&a[0], b), bad),
+        (false, false) => {
+            for o in out.iter_mut() {
+                *o = f(&a[0], &b[0]);
+            }
+            out.iter().position(&bad)
+        }
+    }
+}
+
 /// The bandwidth floor of the benchmarks: reads each input row and writes an
 /// output row holding its values repeated, with no arithmetic, through [`map`]
 /// (so the same threading and splitting as every kernel). An op that reads `A`

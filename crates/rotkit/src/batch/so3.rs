@@ -4,7 +4,7 @@
 //! Each element is widened to `T::Wide` (f64) on load, computed there and rounded
 //! once on store: see [`Real::Wide`]. For f64 that is the identity.
 
-use super::{map, try_map, zip_map};
+use super::{map, map_check, try_map, zip_map, zip_map_check};
 use crate::euler::{davenport_to_rotation, rotation_to_davenport_of};
 use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
@@ -99,26 +99,46 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 }
 
 /// Vectors turned by the rotations (or by their inverses), broadcasting length 1.
-/// Errors, before writing anything, at the first vector with a NaN or inf: turning it
-/// would give a NaN vector that looks like a result.
+///
+/// Errors at the first vector with a NaN or inf (turning it would give a NaN vector
+/// that looks like a result), or whose turned vector overflows (|v| near the float
+/// maximum). The check is of the results, chunk by chunk while they are in cache
+/// ([`map_check`]): a separate pass over the input cost a third more memory traffic.
+/// On error `out` is partly written; [`check_vectors`] checks first, for callers that
+/// must not write anything (`out=`).
 ///
 /// Computed in `T`, as [`compose`] is and for the same reason; one rotation for many
 /// vectors builds its matrix once, widened, and rounds it to `T`.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
-    first_non_finite(v, "vector")?;
-    if q.len() == 1 && v.len() != 1 {
+    let bad = |o: &V<T>| !(o[0].is_finite() && o[1].is_finite() && o[2].is_finite());
+    let hit = if q.len() == 1 && v.len() != 1 {
         // One rotation for many vectors: build its matrix once.
         let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
         let m = r0.to_matrix().map(|row| row.map(T::narrow));
-        map(v, out, |v| mat_vec(&m, *v));
-        return Ok(());
-    }
-    if inverse {
-        zip_map(q, v, out, |a, v| rn(a).inverse_rotate(*v));
+        map_check(v, out, |v| mat_vec(&m, *v), bad)
+    } else if inverse {
+        zip_map_check(q, v, out, |a, v| rn(a).inverse_rotate(*v), bad)
     } else {
-        zip_map(q, v, out, |a, v| rn(a).rotate(*v));
+        zip_map_check(q, v, out, |a, v| rn(a).rotate(*v), bad)
+    };
+    match hit {
+        None => Ok(()),
+        Some(i) => {
+            let vi = if v.len() == 1 { 0 } else { i };
+            if v[vi].iter().all(|c| c.is_finite()) {
+                Err((vi, Error::Invalid(format!(
+                    "the turned vector (by rotation {i}) is not finite: the vector is too large to turn in this precision (|v| near the float maximum), or the rotation is not finite"
+                ))))
+            } else {
+                Err((vi, Error::NonFinite { what: "vector" }))
+            }
+        }
     }
-    Ok(())
+}
+
+/// Errors at the first vector with a NaN or inf, reading only.
+pub fn check_vectors<T: Real>(v: &[V<T>]) -> Result<(), Fail> {
+    first_non_finite(v, "vector")
 }
 
 /// Rotation matrices.
