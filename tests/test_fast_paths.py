@@ -226,3 +226,45 @@ def test_copy_floor_moves_the_input_values(cols, n):
 def test_copy_floor_rejects_shapes_it_has_no_kernel_for():
     with pytest.raises(TypeError, match="src"):
         _rk.copy_floor(np.zeros((3, 5)), 2)
+
+
+# ------------------------------------------------------------------ apply's in-cache check
+@pytest.mark.parametrize("n", [7, PAR_MIN + 5, 300_000])
+@pytest.mark.parametrize("one_rotation", [True, False])
+def test_apply_finds_the_first_non_finite_vector_on_every_path(n, one_rotation):
+    """apply checks its results chunk by chunk (not the input first): the first bad
+    vector is still the one reported, on one thread or two, and out= is not written."""
+    r = rk.Rotation.from_quat(S.random(1 if one_rotation else n, rng=4).as_quat())
+    v = np.random.default_rng(1).standard_normal((n, 3))
+    first = n - 3 if n > 10 else 2
+    v[first, 1] = np.inf
+    v[-1, 0] = np.nan
+    before = v.copy()
+    with pytest.raises(ValueError, match=rf"vectors\[{first}\].*non-finite"):
+        r.apply(v)
+    out = np.full((n, 3), 7.0)
+    with pytest.raises(ValueError, match=rf"vectors\[{first}\]"):
+        r.apply(v, out=out)
+    assert (out == 7.0).all(), "out= is not written for bad input"
+    np.testing.assert_array_equal(v, before)
+
+
+def test_apply_of_a_vector_that_overflows_when_turned_raises():
+    r = rk.Rotation.from_rotvec([0.0, 0.0, np.pi / 4])
+    with pytest.raises(ValueError, match=r"vectors\[1\].*not finite"):
+        r.apply(np.array([[1.0, 1.0, 0.0], [1.5e308, 1.5e308, 0.0]]))
+    # The same vector turned about x stays finite (|v| is kept, spread over y and z).
+    got = rk.Rotation.from_rotvec([np.pi / 2, 0.0, 0.0]).apply(np.array([1.5e308, 1.5e308, 0.0]))
+    np.testing.assert_allclose(got, [1.5e308, 0.0, 1.5e308], rtol=1e-15, atol=1e293)
+
+
+# ------------------------------------------------------------------ one row in, one row out
+@pytest.mark.parametrize("dt", [np.float64, np.float32])
+def test_single_rows_come_back_one_dimensional_and_batches_two(dt):
+    q = S.random(2, rng=6).as_quat().astype(dt)
+    assert _rk.so3_compose(q[0], q[1]).shape == (4,)
+    assert _rk.so3_compose(q[:1], q[1:]).shape == (1, 4)
+    assert _rk.so3_to_rotvec(q[0]).shape == (3,)
+    assert _rk.so3_to_rotvec(q[:1]).shape == (1, 3)
+    want = (S.from_quat(q[0].astype(np.float64)) * S.from_quat(q[1].astype(np.float64))).as_quat()
+    same_rotation((rk.Rotation.from_quat(q[0]) * rk.Rotation.from_quat(q[1])).as_quat()[None], want[None], 1e-6 if dt == np.float32 else 1e-15)

@@ -7,6 +7,7 @@ A ``Rotation`` stores unit quaternions of shape ``(..., 4)`` in scalar-last orde
 
 from __future__ import annotations
 
+import math
 import warnings
 
 import numpy as np
@@ -132,6 +133,8 @@ class Rotation:
         m = as_real(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
+        if m.ndim == 2:  # one matrix: a (9,) row in, a (4,) row out
+            return _wrap(_rk.so3_from_matrix(m.reshape(9)))
         return _wrap(_rk.so3_from_matrix(flat(m, 9)).reshape(m.shape[:-2] + (4,)))
 
     @staticmethod
@@ -168,18 +171,19 @@ class Rotation:
         """
         if not isinstance(seq, str):
             raise TypeError(f"seq must be a str, got {type(seq).__name__}")
-        n_axes, _ = _rk.euler_check(seq)
         a = angles_in(angles, "angles", degrees)
         # As scipy 1.17: a scalar is one angle; the last axis always holds len(seq) angles.
         if a.ndim == 0:
             a = a.reshape(1)
-        if a.shape[-1] != n_axes:
+        if a.shape[-1] != len(seq):
+            # The sequence is checked first (scipy's order of errors), then the shape.
+            n_axes, _ = _rk.euler_check(seq)
             raise ValueError(
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
-        out = _rk.so3_from_euler(seq, a)
-        return _wrap(out.reshape(a.shape[:-1] + (4,)))
+        out = _rk.so3_from_euler(seq, a)  # checks `seq` itself
+        return _wrap(out if a.ndim <= 2 else out.reshape(a.shape[:-1] + (4,)))
 
     @staticmethod
     def from_davenport(axes, order: str, angles, degrees: bool = False) -> "Rotation":
@@ -287,15 +291,18 @@ class Rotation:
 
         Tait–Bryan ranges [−π, π] × [−π/2, π/2] × [−π, π]; proper Euler [−π, π] × [0, π] × [−π, π].
         At gimbal lock a :class:`GimbalLockWarning` is raised unless ``suppress_warnings``."""
-        if not isinstance(seq, str):
-            raise TypeError(f"seq must be a str, got {type(seq).__name__}")
-        n_axes, _ = _rk.euler_check(seq)  # names `seq` and what is wrong with it
-        if n_axes != 3:
-            raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
+        if type(seq) is not str or len(seq) != 3:
+            # The checks with scipy's messages; a 3-letter str is checked by the kernel.
+            if not isinstance(seq, str):
+                raise TypeError(f"seq must be a str, got {type(seq).__name__}")
+            n_axes, _ = _rk.euler_check(seq)  # names `seq` and what is wrong with it
+            if n_axes != 3:
+                raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
         q = self._quat
         ang, locked = _rk.so3_to_euler(seq, q)
-        _gimbal(locked, suppress_warnings)
-        return angles_out(ang.reshape(q.shape[:-1] + (3,)), degrees)
+        if locked and not suppress_warnings:
+            _gimbal(locked, suppress_warnings)
+        return angles_out(ang if q.ndim <= 2 else ang.reshape(q.shape[:-1] + (3,)), degrees)
 
     def as_davenport(self, axes, order: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
         """Davenport angles about ``axes`` (shape ``(3, 3)``, consecutive axes orthogonal)."""
@@ -437,6 +444,11 @@ class Rotation:
         if not isinstance(other, Rotation):
             raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
         a, b = self._quat, other._quat
+        if type(t) is float and a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
+            # One rotation each and a Python float: straight to the kernel.
+            if not math.isfinite(t):
+                raise ValueError("t[0] has a non-finite component (NaN or inf); expected finite values")
+            return _wrap(_rk.so3_slerp_one(a, b, t, False))
         tt = as_real(t, "t")
         check_finite(tt, "t")
         dt = common_dtype(a, b)

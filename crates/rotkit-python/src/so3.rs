@@ -262,7 +262,19 @@ fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>,
     dispatch!(a, imp(py, a, b, t, normalized_linear))
 }
 
+/// Slerp (or nlerp) of one `(4,)` rotation to another at a finite real `t`: the
+/// single-rotation shortcut of [`so3_slerp`], with no `(n, 1)` array for `t`.
+#[pyfunction]
+fn so3_slerp_one<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: f64, normalized_linear: bool) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: f64, nl: bool) -> PyResult<Bound<'py, PyAny>> {
+        let tt = [T::c(t)];
+        binary::<T, 4, 4, 4>(py, ("self", a), ("other", b), |x, y, o| if nl { k::nlerp(x, y, &tt, o) } else { k::slerp(x, y, &tt, o) })
+    }
+    dispatch!(a, imp(py, a, b, t, normalized_linear))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(so3_slerp_one, m)?)?;
     m.add_function(wrap_pyfunction!(so3_compose, m)?)?;
     m.add_function(wrap_pyfunction!(so3_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(so3_from_matrix, m)?)?;
