@@ -491,13 +491,19 @@ def report(res, n, n_euler, secs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("-n", type=int, default=120, help="samples per input set")
-    ap.add_argument("--n-euler", type=int, default=12, help="samples per set and Euler convention")
+    ap.add_argument("-n", type=int, default=300, help="samples per input set")
+    ap.add_argument("--n-euler", type=int, default=24, help="samples per set and Euler convention")
+    ap.add_argument("--n-large", type=int, default=100_000, help="samples per cell of the 80-bit table")
     ap.add_argument("-o", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "accuracy.md"))
     a = ap.parse_args()
     t0 = time.time()
     res = measure(make_sets(a.n), a.n_euler)
     text = report(res, a.n, a.n_euler, time.time() - t0)
+    import accuracy_large  # noqa: E402  (benchmarks/, next to this file)
+
+    if accuracy_large.available():
+        t1 = time.time()
+        text += accuracy_large.report(accuracy_large.measure(a.n_large), a.n_large, time.time() - t1)
     os.makedirs(os.path.dirname(os.path.abspath(a.o)), exist_ok=True)
     with open(a.o, "w") as f:
         f.write(text)

@@ -105,11 +105,18 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// `q v q*`, the vector `v` turned by this rotation.
     ///
-    /// Computed as `M v` with `M` from [`to_matrix`](Self::to_matrix), whose
-    /// diagonal is written as differences of squares (`w² + x² − y² − z²`). The
-    /// shorter `v + w t + u × t` (`t = 2 u × v`) adds terms of size |v| and 2|v| that
-    /// cancel near π, and measured 4 ulps against mpmath where this form gives 2.5,
-    /// level with scipy (`benchmarks/accuracy.py`).
+    /// Two forms, each where it is the more accurate (measured over 2·10⁵ vectors against
+    /// an 80-bit reference, benchmarks/accuracy_large.py):
+    /// - below a quarter turn (`w² ≥ ½`), `v + w t + u × t` with `t = 2 u × v`: the
+    ///   correction to `v` is small and `v` itself is not rounded (small angles: 0.92 eps,
+    ///   where the matrix gives 1.79);
+    /// - above it, `M v` with `M` from [`to_matrix`](Self::to_matrix), whose diagonal is
+    ///   written as differences of squares: the cross form adds terms of size |v| and 2|v|
+    ///   that cancel near π (5.4 and 6.1 eps on random and near-π rotations, where the
+    ///   matrix gives 3.0 and 3.3).
+    ///
+    /// Both are computed and one is selected, so the batch loop has no data-dependent branch
+    /// (the cross form only if it is finite: its `t` overflows for |v| past half the range).
     ///
     /// ```
     /// use rotkit::UnitQuaternion;
@@ -119,7 +126,20 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline(always)]
     pub fn rotate(self, v: [T; 3]) -> [T; 3] {
-        mat_vec(&self.to_matrix(), v)
+        let q = self.0;
+        let by_matrix = mat_vec(&self.to_matrix(), v);
+        let u = [q.x, q.y, q.z];
+        let c = cross(u, v);
+        let t = [c[0] + c[0], c[1] + c[1], c[2] + c[2]];
+        let ut = cross(u, t);
+        let by_cross = [v[0] + (q.w * t[0] + ut[0]), v[1] + (q.w * t[1] + ut[1]), v[2] + (q.w * t[2] + ut[2])];
+        // `t` reaches 2|v|: for |v| past half the float range it overflows where M v does not.
+        let small = q.w * q.w >= T::c(0.5) && (by_cross[0].is_finite() && by_cross[1].is_finite() && by_cross[2].is_finite());
+        [
+            if small { by_cross[0] } else { by_matrix[0] },
+            if small { by_cross[1] } else { by_matrix[1] },
+            if small { by_cross[2] } else { by_matrix[2] },
+        ]
     }
 
     /// `q* v q`, the vector turned by the inverse rotation.
@@ -152,12 +172,17 @@ impl<T: Real> Mul for UnitQuaternion<T> {
 }
 
 /// `M v` for a row-major 3×3 `M`.
+///
+/// Each row is summed as `(m₀v₀ + m₂v₂) + m₁v₁`, the order numpy's `einsum` uses (and so
+/// scipy's `apply`): no order is more accurate in general, and with this one rotkit and
+/// scipy give the same bits for the same matrix, so their accuracy reports differ only
+/// where the formulas do.
 #[inline(always)]
 pub fn mat_vec<T: Real>(m: &[[T; 3]; 3], v: [T; 3]) -> [T; 3] {
     [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
+        m[0][0] * v[0] + m[0][2] * v[2] + m[0][1] * v[1],
+        m[1][0] * v[0] + m[1][2] * v[2] + m[1][1] * v[1],
+        m[2][0] * v[0] + m[2][2] * v[2] + m[2][1] * v[1],
     ]
 }
 
