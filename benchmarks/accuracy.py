@@ -303,9 +303,13 @@ EPS = {"f64": mp.mpf(2) ** -52, "f32": mp.mpf(2) ** -23}
 
 
 def libs(q_wxyz, dt):
-    """(name, rotation) for both libraries, built from the same float quaternions unnormalized."""
+    """(name, rotation) for both libraries, each built by its own `from_quat` from the same
+    float quaternions (so each normalizes them its own way, as a user's code would).
+    The readers assume a unit quaternion; an earlier version gave rotkit the raw input
+    (`normalize=False`) and scipy a normalized one, which charged rotkit alone with the
+    input's norm error."""
     x = to_xyzw(q_wxyz).astype(DT[dt])
-    return [("rotkit", rk.Rotation(x, normalize=False)), ("scipy", SR.from_quat(x.astype(np.float64)))]
+    return [("rotkit", rk.Rotation.from_quat(x)), ("scipy", SR.from_quat(x.astype(np.float64)))]
 
 
 def out(a, dt):
