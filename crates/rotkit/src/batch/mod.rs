@@ -288,6 +288,22 @@ pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
     }
 }
 
+/// The index of the first element for which `pred` holds: a read-only scan, split over
+/// the pool for long inputs (at about a nanosecond per element, splitting pays from a
+/// few tens of thousands of elements; see [`PAR_WORK_NS`]).
+pub fn find_first<I: Sync>(inp: &[I], pred: impl Fn(&I) -> bool + Sync) -> Option<usize> {
+    const SCAN_MIN: usize = 1 << 16;
+    if inp.len() < SCAN_MIN || num_threads() < 2 {
+        return inp.iter().position(&pred);
+    }
+    pool().install(|| {
+        inp.par_chunks(CHUNK)
+            .enumerate()
+            .filter_map(|(c, ch)| ch.iter().position(&pred).map(|j| c * CHUNK + j))
+            .min()
+    })
+}
+
 /// The bandwidth floor of the benchmarks: reads each input row and writes an
 /// output row holding its values repeated, with no arithmetic, through [`map`]
 /// (so the same threading and splitting as every kernel). An op that reads `A`

@@ -4,7 +4,7 @@
 //! Each element is widened to `T::Wide` (f64) on load, computed there and rounded
 //! once on store: see [`Real::Wide`]. For f64 that is the identity.
 
-use super::{map, map_check, try_map, zip_map, zip_map_check};
+use super::{find_first, map, map_check, try_map, zip_map, zip_map_check};
 use crate::euler::{davenport_to_rotation, rotation_to_davenport_of};
 use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
@@ -184,7 +184,7 @@ pub fn to_mrp<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
 /// From Euler angles; `angles` holds `seq.len()` angles per rotation, flat.
 /// Errors at the first rotation with a non-finite angle, before writing anything.
 pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
-    if let Some(i) = angles.iter().position(|a| !a.is_finite()) {
+    if let Some(i) = find_first(angles, |a| !a.is_finite()) {
         return Err((i / seq.len(), Error::NonFinite { what: "angle triple" }));
     }
     match seq.len() {
@@ -271,10 +271,11 @@ pub fn nlerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     }
 }
 
-/// The first row with a NaN or inf, as a kernel error: a separate read-only pass,
-/// cheap next to the kernel, so that nothing is written for bad input.
+/// The first row with a NaN or inf, as a kernel error: a separate read-only pass
+/// (split over the pool for long inputs), cheap next to the kernel, so that nothing is
+/// written for bad input.
 fn first_non_finite<T: Real, const K: usize>(rows: &[[T; K]], what: &'static str) -> Result<(), Fail> {
-    match rows.iter().position(|r| !r.iter().all(|c| c.is_finite())) {
+    match find_first(rows, |r| !r.iter().all(|c| c.is_finite())) {
         Some(i) => Err((i, Error::NonFinite { what })),
         None => Ok(()),
     }
