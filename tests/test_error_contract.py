@@ -329,6 +329,8 @@ arrays are unchanged afterwards, and an `out=` array is not partly written.
   batches). The general `Quaternion` algebra (`*`, `+`, `-`, `exp`, `log`, `norm`) is
   arithmetic like ndarray and propagates NaN/inf by IEEE rules; its `normalized`, `inv` and
   `to_rotation` reject non-finite input.
+- **Overflow**: a finite vector that `Rotation.apply` cannot turn without overflowing (|v|
+  near the float maximum) is a `ValueError` naming `vectors`, not an inf result.
 - **Zero-norm quaternion / complex number**: `ValueError ... has zero norm`. A quaternion of norm
   1e-300 or 1e300 is valid and normalized exactly (scaled first).
 - **Reflection or singular matrix** (`det <= 0`): `ValueError ... determinant ... not positive`. A

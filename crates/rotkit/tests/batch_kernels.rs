@@ -73,7 +73,7 @@ macro_rules! batch_laws {
         fn rot(a: &[T; 4]) -> UnitQuaternion<W> {
             let q = Quaternion::from_xyzw(wd(*a));
             if T::eps().widen() > W::eps() {
-                UnitQuaternion::new_unchecked(q * ((3.0 - q.norm2()) * 0.5))
+                UnitQuaternion::from_near_unit(q)
             } else {
                 UnitQuaternion::new_unchecked(q)
             }

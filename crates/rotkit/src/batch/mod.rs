@@ -194,36 +194,8 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
 /// must be discarded.
 pub fn map_check<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync, bad: impl Fn(&O) -> bool + Sync) -> Option<usize> {
     assert_eq!(inp.len(), out.len(), "map_check: input and output lengths differ");
-    let run = |base: usize, o: &mut [O], i: &[I]| -> Option<usize> {
-        let mut k = base;
-        for (oc, ic) in o.chunks_mut(CHUNK).zip(i.chunks(CHUNK)) {
-            for (o, i) in oc.iter_mut().zip(ic) {
-                *o = f(i);
-            }
-            if let Some(j) = oc.iter().position(&bad) {
-                return Some(k + j);
-            }
-            k += oc.len();
-        }
-        None
-    };
-    let mut head = None;
-    let (p, split) = probe(inp.len(), |p| head = run(0, &mut out[..p], &inp[..p]));
-    if head.is_some() {
-        return head;
-    }
-    let (out, inp) = (&mut out[p..], &inp[p..]);
-    if split {
-        pool().install(|| {
-            out.par_chunks_mut(CHUNK)
-                .zip(inp.par_chunks(CHUNK))
-                .enumerate()
-                .filter_map(|(c, (o, i))| run(p + c * CHUNK, o, i))
-                .min()
-        })
-    } else {
-        run(p, out, inp)
-    }
+    // The second operand is the same slice, unused: one loop serves both functions.
+    zip_check(inp, inp, out, |i, _| f(i), bad)
 }
 
 /// [`zip_map`] (with its broadcasting), then the first output row for which `bad`
@@ -244,39 +216,7 @@ pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
         n
     );
     match (a.len() == n, b.len() == n) {
-        (true, true) => {
-            let run = |base: usize, o: &mut [O], a: &[A], b: &[B]| -> Option<usize> {
-                let mut k = base;
-                for ((oc, ac), bc) in o.chunks_mut(CHUNK).zip(a.chunks(CHUNK)).zip(b.chunks(CHUNK)) {
-                    for ((o, a), b) in oc.iter_mut().zip(ac).zip(bc) {
-                        *o = f(a, b);
-                    }
-                    if let Some(j) = oc.iter().position(&bad) {
-                        return Some(k + j);
-                    }
-                    k += oc.len();
-                }
-                None
-            };
-            let mut head = None;
-            let (p, split) = probe(n, |p| head = run(0, &mut out[..p], &a[..p], &b[..p]));
-            if head.is_some() {
-                return head;
-            }
-            let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
-            if split {
-                pool().install(|| {
-                    out.par_chunks_mut(CHUNK)
-                        .zip(a.par_chunks(CHUNK))
-                        .zip(b.par_chunks(CHUNK))
-                        .enumerate()
-                        .filter_map(|(c, ((o, a), b))| run(p + c * CHUNK, o, a, b))
-                        .min()
-                })
-            } else {
-                run(p, out, a, b)
-            }
-        }
+        (true, true) => zip_check(a, b, out, f, bad),
         (true, false) => map_check(a, out, |a| f(a, &b[0]), bad),
         (false, true) => map_check(b, out, |b| f(&a[0], b), bad),
         (false, false) => {
@@ -285,6 +225,47 @@ pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
             }
             out.iter().position(&bad)
         }
+    }
+}
+
+/// The loop of [`map_check`] and [`zip_map_check`], for operands of the output's length.
+fn zip_check<A: Sync, B: Sync, O: Send>(
+    a: &[A],
+    b: &[B],
+    out: &mut [O],
+    f: impl Fn(&A, &B) -> O + Sync,
+    bad: impl Fn(&O) -> bool + Sync,
+) -> Option<usize> {
+    let run = |base: usize, o: &mut [O], a: &[A], b: &[B]| -> Option<usize> {
+        let mut k = base;
+        for ((oc, ac), bc) in o.chunks_mut(CHUNK).zip(a.chunks(CHUNK)).zip(b.chunks(CHUNK)) {
+            for ((o, a), b) in oc.iter_mut().zip(ac).zip(bc) {
+                *o = f(a, b);
+            }
+            if let Some(j) = oc.iter().position(&bad) {
+                return Some(k + j);
+            }
+            k += oc.len();
+        }
+        None
+    };
+    let mut head = None;
+    let (p, split) = probe(out.len(), |p| head = run(0, &mut out[..p], &a[..p], &b[..p]));
+    if head.is_some() {
+        return head;
+    }
+    let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
+    if split {
+        pool().install(|| {
+            out.par_chunks_mut(CHUNK)
+                .zip(a.par_chunks(CHUNK))
+                .zip(b.par_chunks(CHUNK))
+                .enumerate()
+                .filter_map(|(c, ((o, a), b))| run(p + c * CHUNK, o, a, b))
+                .min()
+        })
+    } else {
+        run(p, out, a, b)
     }
 }
 

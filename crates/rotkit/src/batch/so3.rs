@@ -27,8 +27,7 @@ type W<T> = <T as Real>::Wide;
 fn r<T: Real>(a: &Q<T>) -> UnitQuaternion<W<T>> {
     let q = Quaternion::from_xyzw(a.map(T::widen));
     if T::eps().widen() > W::<T>::eps() {
-        let w = <W<T> as Real>::c;
-        UnitQuaternion::new_unchecked(q * ((w(3.0) - q.norm2()) * w(0.5)))
+        UnitQuaternion::from_near_unit(q)
     } else {
         UnitQuaternion::new_unchecked(q)
     }

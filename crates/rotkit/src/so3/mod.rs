@@ -43,6 +43,15 @@ impl<T: Real> UnitQuaternion<T> {
         Self(q)
     }
 
+    /// A quaternion already unit to a few ulps (`|q|² = 1 + δ`), made unit to `O(δ²)` by
+    /// one Newton step for `1/√(|q|²)`: `q (3 − |q|²)/2`, with no square root or division,
+    /// so loops over it still vectorize. For the drift of products, and for float32
+    /// data read in f64.
+    #[inline(always)]
+    pub fn from_near_unit(q: Quaternion<T>) -> Self {
+        Self(q * ((T::c(3.0) - q.norm2()) * T::c(0.5)))
+    }
+
     /// `q/|q|`, or an error for a zero or non-finite `q`.
     ///
     /// ```
@@ -158,16 +167,13 @@ impl<T: Real> Mul for UnitQuaternion<T> {
     /// (regression: scipy's `test_multiplication_stability`).
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
-        let q = self.0 * rhs.0;
         // The product of unit quaternions has |q|² = 1 + δ with δ of a few ulps; one
-        // Newton step for 1/√(|q|²), (3 − |q|²)/2, brings it to 1 − O(δ²), with no
-        // square root or division, so the batch loop still vectorizes. Applied always:
+        // Newton step (`from_near_unit`) brings it to 1 − O(δ²). Applied always:
         // it also removes the common-mode part of the product's rounding, which measured
         // 1.18 eps max against 2.2 eps when the step was taken only past 8 ulps of drift
         // (4·10⁵ random pairs against an 80-bit reference; scipy, which divides by the
         // norm, 1.21).
-        let f = (T::c(3.0) - q.norm2()) * T::c(0.5);
-        Self(q * f)
+        Self::from_near_unit(self.0 * rhs.0)
     }
 }
 
