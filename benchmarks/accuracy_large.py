@@ -211,7 +211,7 @@ def report(res, n, secs):
         f"`benchmarks/accuracy_large.py`: {n} samples per cell (a quarter of them per Euler "
         f"convention), numpy longdouble reference (64-bit significand), in {secs:.0f} s. "
         "max / 99.99th percentile, in eps of the output dtype. **bold**: rotkit's max above scipy's. "
-        "compose and apply compute float32 in float32 (issue 5); scipy computes float32 in float64, "
+        "rotkit computes float32 in float64 and rounds once; scipy returns float64 for float32 input, "
         "and its results are rounded to float32 here.",
         "",
         "| operation | input set | rotkit f64 | scipy f64 | rotkit f32 | scipy f32 |",

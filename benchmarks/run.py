@@ -186,7 +186,7 @@ def f32_section(min_time, repeat) -> list[str]:
             continue
         lines.append(f"| {name} | {t64.median / BIG * 1e9:.2f} | {t32.median / BIG * 1e9:.2f} | **{t64.median / t32.median:.2f}** | "
                      f"{'met' if t64.median >= 1.5 * t32.median else 'NOT met'} |")
-    # The result dtype really is float32 (computed in float32, not cast afterwards).
+    # The result dtype really is float32 (stored and returned as float32, no float64 array).
     d = inputs(4, np.float32)
     a, b = rk.Rotation.from_quat(d["q1"]), rk.Rotation.from_quat(d["q2"])
     lines.append(f"\nResult dtypes for float32 input: compose {(a * b).as_quat().dtype}, apply {a.apply(d['v']).dtype}.")

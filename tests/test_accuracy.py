@@ -4,8 +4,7 @@ The reference is mpmath at 50 digits; errors are in units of the output dtype's 
 (see benchmarks/accuracy.py for the measures). Targets:
 
 - float64, every operation on uniform random rotations: rotkit within 4 eps;
-- float32, every operation and input set: within 1 eps (computed in f64, rounded once),
-  but compose and apply, computed in float32: within 4 eps;
+- float32, every operation and input set: within 1 eps (computed in f64, rounded once);
 - the Euler round trip (as_euler then from_euler) within 4 eps near gimbal lock, in
   every one of the 24 conventions, float64 and float32;
 - rotkit's max error no worse than scipy's in any float64 cell where scipy's own error
@@ -51,17 +50,13 @@ def test_accuracy_euler_round_trip_near_gimbal_lock_within_4_eps(cells, dt):
     assert worst <= 4.0, f"{dt}: {worst:.3g} eps (seq {_where(c, 'rotkit', dt)})"
 
 
-# Computed in float32 itself (issue 5: float32 compose and apply in float32, 1.5x faster).
-F32_NATIVE = {"compose", "apply"}
-
-
-def test_accuracy_float32_within_1_eps_where_computed_in_f64(cells):
+def test_accuracy_float32_within_1_eps(cells):
     """float32 data are computed in f64 and rounded once, so every float32 result is
-    within about half an ulp; float32 arithmetic measured 1.1 to 2.7 eps in these cells.
-    compose and apply compute in float32 and are held to the float64 target, 4 eps."""
+    within about half an ulp; float32 arithmetic measured 1.1 to 2.7 eps in these cells
+    (compose 1.2, apply 2.0 when they computed in float32)."""
     bad = {}
     for (op, name), c in cells.items():
-        worst, bound = c.stats("rotkit", "f32")[0], (4.0 if op in F32_NATIVE else 1.0)
+        worst, bound = c.stats("rotkit", "f32")[0], 1.0
         if worst > bound:
             bad[f"{op} / {name}"] = (worst, bound)
     assert not bad, f"rotkit float32 max error (eps, bound): {bad}"

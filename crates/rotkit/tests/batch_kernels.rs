@@ -63,9 +63,9 @@ macro_rules! batch_laws {
             (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(4.0 * x))).collect()
         }
 
-        /// A stored rotation in `T` (compose and apply compute in `T`).
-        fn rot_t(a: &[T; 4]) -> UnitQuaternion<T> {
-            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+        /// A stored rotation widened as it is (compose: the product takes the Newton step).
+        fn rot_w(a: &[T; 4]) -> UnitQuaternion<W> {
+            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(wd(*a)))
         }
 
         /// A stored rotation as the other kernels read it: widened, and for float32 data made
@@ -96,20 +96,64 @@ macro_rules! batch_laws {
             }
         }
 
+        /// The fused (FMA) formulas of the AVX2 float32 kernels (`batch::simd`), per element.
+        fn norm2_fused(q: [W; 4]) -> W {
+            q[1].mul_add(q[1], q[0] * q[0]) + q[3].mul_add(q[3], q[2] * q[2])
+        }
+        fn compose_fused(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
+            let (qa, qb) = (wd(*a), wd(*b));
+            let ([b_, c, d, a_], [f, g, h, e]) = (qa, qb);
+            let (a, b) = (a_, b_);
+            let w = (-b).mul_add(f, a * e) - d.mul_add(h, c * g);
+            let x = a.mul_add(f, b * e) + (-d).mul_add(g, c * h);
+            let y = d.mul_add(f, c * e) + (-b).mul_add(h, a * g);
+            let z = (-c).mul_add(f, d * e) + a.mul_add(h, b * g);
+            let s = (-0.5f64).mul_add(norm2_fused(qa) * norm2_fused(qb), 1.5);
+            st([x, y, z, w].map(|c| c * s))
+        }
+        fn apply_fused(q: &[T; 4], v: &[T; 3], inverse: bool) -> [T; 3] {
+            let q = wd(*q);
+            let k = 2.0 - norm2_fused(q);
+            let (u, w) = ([q[0], q[1], q[2]], if inverse { -q[3] } else { q[3] });
+            let cross = |a: [W; 3], b: [W; 3]| [a[1].mul_add(b[2], -(a[2] * b[1])), a[2].mul_add(b[0], -(a[0] * b[2])), a[0].mul_add(b[1], -(a[1] * b[0]))];
+            let v = wd(*v);
+            let c = cross(u, v);
+            let t = c.map(|c| c + c);
+            let ut = cross(u, t);
+            st(core::array::from_fn(|i| k.mul_add(w.mul_add(t[i], ut[i]), v[i])))
+        }
+        /// Whether this `T` runs the AVX2 kernels here.
+        fn fused() -> bool {
+            core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>() && batch::simd_available()
+        }
+
         #[test]
         fn compose_and_apply_kernels_are_the_element_formulas() {
-            for n in SIZES {
+            // Sizes around the four-element blocks of the AVX2 kernels, too: the blocks and
+            // the scalar tail must agree bit for bit.
+            for n in [1, 2, 3, 4, 5, 7, 8, 9, 257, BIG] {
                 let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5));
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::compose(&a, &b, &mut q);
-                assert!((0..n).all(|i| q[i] == (rot_t(&a[i]) * rot_t(&b[i])).quaternion().to_xyzw()), "compose, n = {n}");
+                for i in 0..n {
+                    let want = if fused() { compose_fused(&a[i], &b[i]) } else { sq(rot_w(&a[i]) * rot_w(&b[i])) };
+                    assert_eq!(q[i], want, "compose, n = {n}, i = {i}");
+                }
+                batch::so3::compose(&a[..1], &b, &mut q);
+                assert!((0..n).all(|i| q[i] == sq(rot_w(&a[0]) * rot_w(&b[i]))), "compose broadcast, n = {n}");
                 let mut w = vec![[T::zero(); 3]; n];
                 batch::so3::apply(&a, &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == rot_t(&a[i]).rotate(v[i])), "apply, n = {n}");
+                for i in 0..n {
+                    let want = if fused() { apply_fused(&a[i], &v[i], false) } else { st(rot(&a[i]).rotate(wd(v[i]))) };
+                    assert_eq!(w[i], want, "apply, n = {n}, i = {i}");
+                }
                 batch::so3::apply(&a, &v, true, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == rot_t(&a[i]).inverse_rotate(v[i])), "apply inverse, n = {n}");
+                for i in 0..n {
+                    let want = if fused() { apply_fused(&a[i], &v[i], true) } else { st(rot(&a[i]).inverse_rotate(wd(v[i]))) };
+                    assert_eq!(w[i], want, "apply inverse, n = {n}, i = {i}");
+                }
                 batch::so3::apply(&a[..1], &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == if n == 1 { rot_t(&a[0]).rotate(v[i]) } else { mat_vec(&rot(&a[0]).to_matrix().map(|r| st(r)), v[i]) }), "apply broadcast, n = {n}");
+                assert!((0..n).all(|i| w[i] == if n == 1 { if fused() { apply_fused(&a[0], &v[0], false) } else { st(rot(&a[0]).rotate(wd(v[i]))) } } else { st(mat_vec(&rot(&a[0]).to_matrix(), wd(v[i]))) }), "apply broadcast, n = {n}");
             }
         }
 
@@ -140,6 +184,35 @@ macro_rules! batch_laws {
                 batch::so3::from_quat(&raw, false, &mut back).unwrap();
                 assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(raw[i]))).unwrap())));
             }
+        }
+
+        #[test]
+        fn from_quat_keeps_a_float32_quaternion_that_is_already_unit() {
+            // Unit to the float's rounding: float32 keeps it bit for bit (re-rounding its
+            // normalized value would move the rotation); f64 stores the normalized value.
+            let unit = rotations(1000, 11);
+            let band = 4.0 * T::eps().widen();
+            let mut out = vec![[T::zero(); 4]; unit.len()];
+            batch::so3::from_quat(&unit, false, &mut out).unwrap();
+            for (i, (q, o)) in unit.iter().zip(&out).enumerate() {
+                let n2 = Quaternion::from_xyzw(wd(*q)).norm2();
+                let normalized = sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(*q))).unwrap());
+                let keep = T::eps().widen() > W::eps() && (n2 - 1.0).abs() <= band;
+                assert_eq!(*o, if keep { *q } else { normalized }, "i = {i}, |q|² − 1 = {:e}", n2 - 1.0);
+            }
+            if T::eps().widen() > W::eps() {
+                assert!(unit.iter().zip(&out).filter(|(q, o)| q == o).count() > 900, "most rounded unit quaternions are kept");
+            }
+            // scalar_first reorders what it keeps.
+            let wxyz: Vec<[T; 4]> = unit.iter().map(|q| [q[3], q[0], q[1], q[2]]).collect();
+            let mut out2 = vec![[T::zero(); 4]; unit.len()];
+            batch::so3::from_quat(&wxyz, true, &mut out2).unwrap();
+            assert_eq!(out, out2);
+            // Just outside the band: normalized.
+            let off = [T::c(0.6) * (T::one() + T::c(8.0) * T::eps()), T::c(0.8), T::zero(), T::zero()];
+            let mut one = [[T::zero(); 4]];
+            batch::so3::from_quat(&[off], false, &mut one).unwrap();
+            assert_eq!(one[0], sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(off))).unwrap()));
         }
 
         #[test]

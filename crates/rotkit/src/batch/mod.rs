@@ -12,6 +12,7 @@ pub mod quat;
 pub mod so2;
 pub mod so3;
 pub mod interp;
+mod simd;
 
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -94,6 +95,16 @@ fn probe(n: usize, head: impl FnOnce(usize)) -> (usize, bool) {
     (PROBE, ns * ((n - PROBE) as u128) >= PAR_WORK_NS * PROBE as u128)
 }
 
+/// Whether the float32 compose and apply kernels run their AVX2 + FMA build on this
+/// CPU (x86-64 with both features); otherwise the portable loops run. The two differ
+/// in float64 rounding of the intermediate values only (see `batch::simd`).
+pub fn simd_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return simd::available();
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
 /// `out[i] = f(inp[i])`.
 pub fn map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync) {
     assert_eq!(inp.len(), out.len(), "map: input and output lengths differ");
@@ -157,25 +168,11 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
         n
     );
     match (a.len() == n, b.len() == n) {
-        (true, true) => {
-            let serial = |o: &mut [O], a: &[A], b: &[B]| {
-                for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-                    *o = f(a, b);
-                }
-            };
-            let (p, split) = probe(n, |p| serial(&mut out[..p], &a[..p], &b[..p]));
-            let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
-            if split {
-                pool().install(|| {
-                    out.par_chunks_mut(CHUNK)
-                        .zip(a.par_chunks(CHUNK))
-                        .zip(b.par_chunks(CHUNK))
-                        .for_each(|((o, a), b)| serial(o, a, b))
-                });
-            } else {
-                serial(out, a, b);
+        (true, true) => zip_chunks(a, b, out, |o, a, b| {
+            for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
+                *o = f(a, b);
             }
-        }
+        }),
         (true, false) => map(a, out, |a| f(a, &b[0])),
         (false, true) => map(b, out, |b| f(&a[0], b)),
         (false, false) => {
@@ -183,6 +180,26 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
                 *o = f(&a[0], &b[0]);
             }
         }
+    }
+}
+
+/// `g(out, a, b)` over chunks of operands of equal length: the driver of
+/// [`zip_map`], for kernels that take a whole chunk at a time (the AVX2 ones).
+pub fn zip_chunks<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], g: impl Fn(&mut [O], &[A], &[B]) + Sync) {
+    let n = out.len();
+    assert!(a.len() == n && b.len() == n, "zip_chunks: operand lengths {} and {} differ from {}", a.len(), b.len(), n);
+    let serial = &g;
+    let (p, split) = probe(n, |p| serial(&mut out[..p], &a[..p], &b[..p]));
+    let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
+    if split {
+        pool().install(|| {
+            out.par_chunks_mut(CHUNK)
+                .zip(a.par_chunks(CHUNK))
+                .zip(b.par_chunks(CHUNK))
+                .for_each(|((o, a), b)| serial(o, a, b))
+        });
+    } else {
+        serial(out, a, b);
     }
 }
 
@@ -195,7 +212,7 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
 pub fn map_check<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync, bad: impl Fn(&O) -> bool + Sync) -> Option<usize> {
     assert_eq!(inp.len(), out.len(), "map_check: input and output lengths differ");
     // The second operand is the same slice, unused: one loop serves both functions.
-    zip_check(inp, inp, out, |i, _| f(i), bad)
+    zip_check(inp, inp, out, each(|i, _| f(i)), bad)
 }
 
 /// [`zip_map`] (with its broadcasting), then the first output row for which `bad`
@@ -216,7 +233,7 @@ pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
         n
     );
     match (a.len() == n, b.len() == n) {
-        (true, true) => zip_check(a, b, out, f, bad),
+        (true, true) => zip_check(a, b, out, each(f), bad),
         (true, false) => map_check(a, out, |a| f(a, &b[0]), bad),
         (false, true) => map_check(b, out, |b| f(&a[0], b), bad),
         (false, false) => {
@@ -228,20 +245,29 @@ pub fn zip_map_check<A: Sync, B: Sync, O: Send>(
     }
 }
 
-/// The loop of [`map_check`] and [`zip_map_check`], for operands of the output's length.
-fn zip_check<A: Sync, B: Sync, O: Send>(
+/// A per-element function as a chunk function.
+#[inline(always)]
+fn each<A, B, O>(f: impl Fn(&A, &B) -> O + Sync) -> impl Fn(&mut [O], &[A], &[B]) + Sync {
+    move |o, a, b| {
+        for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
+            *o = f(a, b);
+        }
+    }
+}
+
+/// The loop of [`map_check`] and [`zip_map_check`], for operands of the output's length:
+/// `g(out, a, b)` chunk by chunk, each chunk checked with `bad` right after.
+pub fn zip_check<A: Sync, B: Sync, O: Send>(
     a: &[A],
     b: &[B],
     out: &mut [O],
-    f: impl Fn(&A, &B) -> O + Sync,
+    g: impl Fn(&mut [O], &[A], &[B]) + Sync,
     bad: impl Fn(&O) -> bool + Sync,
 ) -> Option<usize> {
     let run = |base: usize, o: &mut [O], a: &[A], b: &[B]| -> Option<usize> {
         let mut k = base;
         for ((oc, ac), bc) in o.chunks_mut(CHUNK).zip(a.chunks(CHUNK)).zip(b.chunks(CHUNK)) {
-            for ((o, a), b) in oc.iter_mut().zip(ac).zip(bc) {
-                *o = f(a, b);
-            }
+            g(oc, ac, bc);
             if let Some(j) = oc.iter().position(&bad) {
                 return Some(k + j);
             }

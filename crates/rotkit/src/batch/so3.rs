@@ -32,10 +32,11 @@ fn r<T: Real>(a: &Q<T>) -> UnitQuaternion<W<T>> {
         UnitQuaternion::new_unchecked(q)
     }
 }
-/// A stored rotation as it is, in `T` (for the kernels computed in `T`).
+/// A stored rotation widened as it is, without the Newton step of [`r`]: for
+/// [`compose`], whose product takes that step anyway (`|ab|² = |a|²|b|²`).
 #[inline(always)]
-fn rn<T: Real>(a: &Q<T>) -> UnitQuaternion<T> {
-    UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
+fn rw<T: Real>(a: &Q<T>) -> UnitQuaternion<W<T>> {
+    UnitQuaternion::new_unchecked(Quaternion::from_xyzw(a.map(T::widen)))
 }
 /// A wide rotation, rounded for storage.
 #[inline(always)]
@@ -58,11 +59,24 @@ fn nv<T: Real>(v: V<W<T>>) -> V<T> {
 
 /// Normalizes quaternions given in `[x, y, z, w]` (or `[w, x, y, z]` when
 /// `scalar_first`) into rotations; errors at the first zero or non-finite one.
+///
+/// A float32 quaternion that is already unit to float32 rounding (`||q|² − 1| ≤ 4 eps`,
+/// as any unit quaternion rounded to float32 is) is stored as given, bit for bit:
+/// normalizing and rounding it again would move the rotation it stands for by up to
+/// half an ulp per component, and every reader would inherit that. Stored, it is made
+/// unit to O(eps²) by the Newton step of every float32 read (`r` above), so a float32
+/// result is computed from the exact rotation given and rounded once, as scipy's
+/// (which keeps float64). For f64 the normalized quaternion is stored, as before.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
+    let keep_unit = T::eps().widen() > W::<T>::eps();
+    let band = T::eps().widen() * W::<T>::c(4.0);
     try_map(q, out, |a| {
-        let a = a.map(T::widen);
-        let q = if scalar_first { Quaternion::from_wxyz(a) } else { Quaternion::from_xyzw(a) };
+        let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
+        let q = Quaternion::from_xyzw(raw.map(T::widen));
         q.check("quaternion")?;
+        if keep_unit && num_traits::Float::abs(q.norm2() - W::<T>::c(1.0)) <= band {
+            return Ok(raw);
+        }
         Ok(o::<T>(UnitQuaternion::try_new(q)?))
     })
 }
@@ -83,13 +97,49 @@ pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &m
 
 /// Compositions `a[i] * b[i]` (first `b`, then `a`), broadcasting length 1.
 ///
-/// Computed in `T` itself, not widened: issue 5 asks for float32 compose and apply in
-/// float32 at 1.5× the speed of float64, and the widened float32 kernel measured
-/// slower than float64 (5.3 against 4.6 ns per element: its f64 arithmetic does not
-/// vectorize over the interleaved rows, so it is no longer memory-bound). The
-/// float32 result is then 1–2 float32 ulps off, not half an ulp (docs/accuracy.md).
+/// Widened like the other kernels: the float32 product is computed in f64, made unit
+/// by the product's Newton step and rounded once (half an ulp, as scipy). For equal
+/// lengths of float32 on a CPU with AVX2 this runs four elements per register
+/// ([`super::simd`]): written as a loop of the element formula, the f64 arithmetic on
+/// interleaved float32 rows does not vectorize, and float32 measured slower than float64.
 pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-    zip_map(a, b, out, |a, b| (rn(a) * rn(b)).quaternion().to_xyzw());
+    #[cfg(target_arch = "x86_64")]
+    if a.len() == out.len() && b.len() == out.len() && super::simd::available() {
+        if let (Some(a), Some(b), Some(o)) = (as_f32(a), as_f32(b), as_f32_mut(out)) {
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            super::zip_chunks(a, b, o, |o, a, b| unsafe { super::simd::compose(a, b, o) });
+            return;
+        }
+    }
+    zip_map(a, b, out, compose_one);
+}
+
+/// `s` as float32 rows when `T` is f32.
+#[inline(always)]
+fn as_f32<T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[f32; K]]> {
+    // SAFETY: T is f32.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[f32; K]]) })
+}
+#[inline(always)]
+fn as_f32_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f32; K]]> {
+    // SAFETY: T is f32.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[f32; K]]) })
+}
+
+/// One composition, as [`compose`] computes it.
+#[inline(always)]
+pub(super) fn compose_one<T: Real>(a: &Q<T>, b: &Q<T>) -> Q<T> {
+    o::<T>(rw(a) * rw(b))
+}
+
+/// One vector turned, as [`apply`] computes it for equal lengths.
+#[inline(always)]
+pub(super) fn apply_one<T: Real>(q: &Q<T>, v: &V<T>, inverse: bool) -> V<T> {
+    if inverse {
+        nv::<T>(r(q).inverse_rotate(wv(v)))
+    } else {
+        nv::<T>(r(q).rotate(wv(v)))
+    }
 }
 
 /// Inverses (conjugates).
@@ -106,19 +156,24 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 /// On error `out` is partly written; [`check_vectors`] checks first, for callers that
 /// must not write anything (`out=`).
 ///
-/// Computed in `T`, as [`compose`] is and for the same reason; one rotation for many
-/// vectors builds its matrix once, widened, and rounds it to `T`.
+/// Widened as [`compose`] is, with the same AVX2 build for equal lengths. One rotation
+/// for many vectors builds its matrix once and turns each vector by it in f64.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
     let bad = |o: &V<T>| !(o[0].is_finite() && o[1].is_finite() && o[2].is_finite());
     let hit = if q.len() == 1 && v.len() != 1 {
         // One rotation for many vectors: build its matrix once.
         let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
-        let m = r0.to_matrix().map(|row| row.map(T::narrow));
-        map_check(v, out, |v| mat_vec(&m, *v), bad)
-    } else if inverse {
-        zip_map_check(q, v, out, |a, v| rn(a).inverse_rotate(*v), bad)
+        let m = r0.to_matrix();
+        map_check(v, out, |v| nv::<T>(mat_vec(&m, wv(v))), bad)
+    } else if let Some(hit) = apply_simd(q, v, inverse, out) {
+        hit
     } else {
-        zip_map_check(q, v, out, |a, v| rn(a).rotate(*v), bad)
+        // Two loops, not one testing `inverse` per element (that measured 1.8× slower).
+        if inverse {
+            zip_map_check(q, v, out, |a, v| apply_one(a, v, true), bad)
+        } else {
+            zip_map_check(q, v, out, |a, v| apply_one(a, v, false), bad)
+        }
     };
     match hit {
         None => Ok(()),
@@ -133,6 +188,21 @@ pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -
             }
         }
     }
+}
+
+/// [`apply`] for equal lengths of float32 on a CPU with AVX2 ([`super::simd`]), with
+/// the same in-cache check of the results; `None` where it does not apply.
+fn apply_simd<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Option<Option<usize>> {
+    #[cfg(target_arch = "x86_64")]
+    if q.len() == out.len() && v.len() == out.len() && super::simd::available() {
+        if let (Some(q), Some(v), Some(o)) = (as_f32(q), as_f32(v), as_f32_mut(out)) {
+            let bad = |o: &V<f32>| !(o[0].is_finite() && o[1].is_finite() && o[2].is_finite());
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            return Some(super::zip_check(q, v, o, |o, q, v| unsafe { super::simd::apply(q, v, inverse, o) }, bad));
+        }
+    }
+    let _ = (q, v, inverse, out);
+    None
 }
 
 /// Errors at the first vector with a NaN or inf, reading only.
