@@ -60,17 +60,31 @@ def turned(q, v):
     return np.einsum("nij,nj->ni", m, v.astype(LD))
 
 
-def test_a_unit_float32_quaternion_is_kept_bit_for_bit():
-    q = unit32(5000, 1)
-    back = rk.Rotation.from_quat(q).as_quat()
-    assert back.dtype == np.float32
-    n2 = (q.astype(np.float64) ** 2).sum(axis=1)
-    kept = np.abs(n2 - 1) <= 4 * np.finfo(np.float32).eps
-    assert kept.mean() > 0.99
-    np.testing.assert_array_equal(back[kept], q[kept])
+def matrix(q):
+    x, y, z, w = np.moveaxis(normalized(q), -1, 0)
+    return np.stack([
+        1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+    ], -1)
+
+
+def test_float32_readers_round_once_from_the_quaternion_given():
+    """A float32 unit quaternion (unit to its rounding) is the rotation the user means:
+    rotkit keeps it as given, so what it reads back is rounded once from that exact
+    rotation. Normalizing and storing it again in float32 would move the rotation by up
+    to half an ulp per component, and the matrix would then be off by up to 0.7 ulp."""
+    q = unit32(20_000, 1)
+    r = rk.Rotation.from_quat(q)
+    np.testing.assert_array_equal(r.as_quat(), q)
+    ok, worst = rounded_once(r.as_matrix().reshape(-1, 9), matrix(q), 1.0)
+    assert ok, f"as_matrix {worst:.3g} ulp"
+    # As given, the quaternion is within |q_i| eps/2 of the unit one (rounding's bound).
+    eps = np.finfo(np.float32).eps
+    assert (np.abs(q.astype(LD) - normalized(q)) <= np.abs(q.astype(LD)) * eps / 2 * (1 + 1e-3)).all()
     # A quaternion that is not unit is normalized, as before.
-    r = rk.Rotation.from_quat(np.array([1, 2, 3, 4], np.float32)).as_quat()
-    np.testing.assert_allclose(r, np.array([1, 2, 3, 4]) / np.sqrt(30), rtol=0, atol=6e-8)
+    one = rk.Rotation.from_quat(np.array([1, 2, 3, 4], np.float32)).as_quat()
+    np.testing.assert_allclose(one, np.array([1, 2, 3, 4]) / np.sqrt(30), rtol=0, atol=6e-8)
 
 
 @pytest.mark.parametrize("n", [7, 5000, 70_001])  # the scalar tail, serial and split runs

@@ -190,8 +190,9 @@ macro_rules! batch_laws {
         fn from_quat_keeps_a_float32_quaternion_that_is_already_unit() {
             // Unit to the float's rounding: float32 keeps it bit for bit (re-rounding its
             // normalized value would move the rotation); f64 stores the normalized value.
-            let unit = rotations(1000, 11);
-            let band = 4.0 * T::eps().widen();
+            // Unit in f64, then rounded to the float.
+            let unit: Vec<[T; 4]> = quats(1000, 11).iter().map(|a| sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(*a))).unwrap())).collect();
+            let band = T::eps().widen() * (1.0 + 1.0 / 256.0);
             let mut out = vec![[T::zero(); 4]; unit.len()];
             batch::so3::from_quat(&unit, false, &mut out).unwrap();
             for (i, (q, o)) in unit.iter().zip(&out).enumerate() {
@@ -201,7 +202,8 @@ macro_rules! batch_laws {
                 assert_eq!(*o, if keep { *q } else { normalized }, "i = {i}, |q|² − 1 = {:e}", n2 - 1.0);
             }
             if T::eps().widen() > W::eps() {
-                assert!(unit.iter().zip(&out).filter(|(q, o)| q == o).count() > 900, "most rounded unit quaternions are kept");
+                // Every unit quaternion rounded to the float (these were normalized in f64).
+                assert!(unit.iter().zip(&out).all(|(q, o)| q == o), "every rounded unit quaternion is kept");
             }
             // scalar_first reorders what it keeps.
             let wxyz: Vec<[T; 4]> = unit.iter().map(|q| [q[3], q[0], q[1], q[2]]).collect();
@@ -209,7 +211,7 @@ macro_rules! batch_laws {
             batch::so3::from_quat(&wxyz, true, &mut out2).unwrap();
             assert_eq!(out, out2);
             // Just outside the band: normalized.
-            let off = [T::c(0.6) * (T::one() + T::c(8.0) * T::eps()), T::c(0.8), T::zero(), T::zero()];
+            let off = [T::c(0.6) * (T::one() + T::c(3.0) * T::eps()), T::c(0.8), T::zero(), T::zero()];
             let mut one = [[T::zero(); 4]];
             batch::so3::from_quat(&[off], false, &mut one).unwrap();
             assert_eq!(one[0], sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(off))).unwrap()));

@@ -60,16 +60,19 @@ fn nv<T: Real>(v: V<W<T>>) -> V<T> {
 /// Normalizes quaternions given in `[x, y, z, w]` (or `[w, x, y, z]` when
 /// `scalar_first`) into rotations; errors at the first zero or non-finite one.
 ///
-/// A float32 quaternion that is already unit to float32 rounding (`||q|² − 1| ≤ 4 eps`,
-/// as any unit quaternion rounded to float32 is) is stored as given, bit for bit:
-/// normalizing and rounding it again would move the rotation it stands for by up to
-/// half an ulp per component, and every reader would inherit that. Stored, it is made
-/// unit to O(eps²) by the Newton step of every float32 read (`r` above), so a float32
-/// result is computed from the exact rotation given and rounded once, as scipy's
-/// (which keeps float64). For f64 the normalized quaternion is stored, as before.
+/// A float32 quaternion that is already unit to float32 rounding is stored as given,
+/// bit for bit. That is `||q|² − 1| ≤ eps` (with a 2⁻⁸ margin): a unit quaternion
+/// rounded to float32 moves each component by at most `|qᵢ| eps/2`, so its `|q|²` by at
+/// most `eps`, and every one of them is kept. Normalizing and rounding it again would
+/// move the rotation it stands for by up to half an ulp per component, and every reader
+/// would inherit that (as_matrix measured 0.71 eps against scipy's 0.25). Stored, it is
+/// made unit to O(eps²) by the Newton step of every float32 read ([`r`]), so a float32
+/// result is computed from the exact rotation given and rounded once, as scipy's (which
+/// keeps float64). `as_quat` returns it as given: within `|qᵢ| eps/2` of the unit
+/// quaternion, the bound of rounding that quaternion. f64 stores the normalized value.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
     let keep_unit = T::eps().widen() > W::<T>::eps();
-    let band = T::eps().widen() * W::<T>::c(4.0);
+    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
     try_map(q, out, |a| {
         let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
         let q = Quaternion::from_xyzw(raw.map(T::widen));
