@@ -447,6 +447,11 @@ def main(argv=None) -> int:
         "",
         "## float32 (N = 10⁶)",
         "",
+        "float32 is stored and returned as float32 and computed in float64 per element, rounded once "
+        "(docs/conventions.md). compose and apply run their AVX2 + FMA build here "
+        f"(`rotkit.batch.simd_available()`: {_rk.simd_available()}): four elements per register, "
+        "widened in registers (`crates/rotkit/src/batch/simd.rs`).",
+        "",
         *f32,
         "",
         "## Threads (N = 10⁶, compute-bound ops)",

@@ -348,3 +348,71 @@ pub fn check_davenport<T: F>(data: &[u8]) {
         assert!(d <= 64.0, "davenport round trip of {u:?} (λ = {lam:?}) is {d} eps off");
     }
 }
+
+/// The float32 batch kernels (`rotkit::batch::so3`): `from_quat`, then `compose` and
+/// `apply` both ways, on up to 11 rows (so the AVX2 blocks of four and the padded tail
+/// both run). Equal lengths take the AVX2 path where the CPU has it; a length-1 operand
+/// against two copies takes the portable loop. For any input: no panic; `from_quat`
+/// errs exactly on a zero or non-finite row and stores unit rows (within 4 eps); the
+/// two paths of `compose` give unit results that agree to an ulp; `apply` errs exactly
+/// when the portable path's result is not finite, and otherwise the two agree to an
+/// ulp of `|v|`.
+pub fn check_batch_f32(data: &[u8]) {
+    use rotkit::batch::so3;
+    let mut r = Reader::new(data);
+    let n = 1 + (r.byte() % 11) as usize;
+    let raw: Vec<[f32; 4]> = (0..n).map(|_| arr(&mut r)).collect();
+    let vs: Vec<[f32; 3]> = (0..n).map(|_| arr(&mut r)).collect();
+    let mut q = vec![[0.0f32; 4]; n];
+    let bad = raw.iter().position(|q| !finite(q) || q.iter().all(|x| *x == 0.0));
+    match so3::from_quat(&raw, false, &mut q) {
+        Ok(()) => assert!(bad.is_none(), "from_quat accepted {:?}", raw[bad.unwrap()]),
+        Err((i, _)) => {
+            assert_eq!(Some(i), bad, "from_quat rejected row {i} {:?}", raw[i]);
+            return;
+        }
+    }
+    for (i, u) in q.iter().enumerate() {
+        let e = unit_err(u);
+        assert!(finite(u) && e <= 4.0, "from_quat row {i}: {:?} -> {u:?}, |norm - 1| = {e} eps", raw[i]);
+    }
+    let ulp = |x: f64| f64::from(f32::EPSILON) * x.abs().max(f64::from(f32::MIN_POSITIVE));
+    let b: Vec<[f32; 4]> = q.iter().rev().copied().collect();
+    let mut fast = vec![[0.0f32; 4]; n];
+    so3::compose(&q, &b, &mut fast);
+    for i in 0..n {
+        let mut slow = [[0.0f32; 4]; 2];
+        so3::compose(&q[i..=i], &[b[i], b[i]], &mut slow);
+        let e = unit_err(&fast[i]);
+        assert!(finite(&fast[i]) && e <= 4.0, "compose row {i}: {:?} -> |norm - 1| = {e} eps", fast[i]);
+        for k in 0..4 {
+            let d = (f64::from(fast[i][k]) - f64::from(slow[0][k])).abs();
+            assert!(d <= ulp(1.0), "compose row {i}: {:?} (AVX2) against {:?} (portable)", fast[i], slow[0]);
+        }
+    }
+    for inverse in [false, true] {
+        let mut fast = vec![[0.0f32; 3]; n];
+        let got = so3::apply(&q, &vs, inverse, &mut fast);
+        let mut first_bad = None;
+        for i in 0..n {
+            let mut slow = [[0.0f32; 3]; 2];
+            let one = so3::apply(&q[i..=i], &[vs[i], vs[i]], inverse, &mut slow);
+            if one.is_err() {
+                first_bad.get_or_insert(i);
+                continue;
+            }
+            if got.is_ok() {
+                let scale = vs[i].iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
+                for k in 0..3 {
+                    let d = (f64::from(fast[i][k]) - f64::from(slow[0][k])).abs();
+                    assert!(d <= 2.0 * ulp(scale), "apply row {i} (inverse {inverse}): {:?} (AVX2) against {:?} (portable), v = {:?}", fast[i], slow[0], vs[i]);
+                }
+            }
+        }
+        match (got, first_bad) {
+            (Ok(()), None) => {}
+            (Err((i, _)), Some(j)) => assert_eq!(i, j, "apply (inverse {inverse}): first error at {i}, portable path at {j}"),
+            (g, f) => panic!("apply (inverse {inverse}): AVX2 path {g:?}, portable path's first error {f:?}, v = {vs:?}"),
+        }
+    }
+}

@@ -19,6 +19,7 @@ PAR_MIN: int
 
 def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...
+def simd_available() -> bool: ...  # float32 compose/apply run their AVX2 + FMA build here
 def copy_floor(src: Arr[F], cols_out: int) -> Arr[F]: ...  # benchmarks' bandwidth floor
 
 # general quaternions, rows [w, x, y, z]

@@ -19,8 +19,13 @@ from .exceptions import GimbalLockWarning
 __all__ = ["Rotation"]
 
 
+# A module-level name: looking up `object` and then its attribute costs a tenth of a
+# single-rotation call.
+_new = object.__new__
+
+
 def _wrap(quat: np.ndarray) -> "Rotation":
-    r = object.__new__(Rotation)
+    r = _new(Rotation)
     r._quat = quat
     return r
 
@@ -357,7 +362,7 @@ class Rotation:
         a, b = self._quat, other._quat
         if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
             # One rotation each: the common case in control loops, kept to one call.
-            r = object.__new__(Rotation)
+            r = _new(Rotation)
             r._quat = _rk.so3_compose(a, b)
             return r
         if a.dtype != b.dtype:
@@ -371,7 +376,7 @@ class Rotation:
     def inv(self) -> "Rotation":
         """The inverse rotations."""
         q = self._quat
-        r = object.__new__(Rotation)
+        r = _new(Rotation)
         res = _rk.so3_inverse(q)
         r._quat = res if q.ndim <= 2 else res.reshape(q.shape)
         return r

@@ -43,10 +43,17 @@ fn get_num_threads() -> usize {
     rotkit::batch::num_threads()
 }
 
+/// Whether the float32 compose and apply kernels run their AVX2 + FMA build on this CPU.
+#[pyfunction]
+fn simd_available() -> bool {
+    rotkit::batch::simd_available()
+}
+
 #[pymodule]
 fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(simd_available, m)?)?;
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
     m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;
     quat::register(m)?;

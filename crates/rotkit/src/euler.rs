@@ -193,9 +193,16 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     let locked = near0 || near_pi;
     // Exactly locked to rounding: only the sum (near 0) or difference (near π) of the
     // outer angles is defined, so the third one (in the order written) becomes 0.
-    // One ulp of π (2 eps): zeroing the third angle costs about (distance to the lock)/2
-    // in each quaternion component, so a wider band (8 eps was used) breaks the 4-eps round trip.
-    let exact = T::c(2.0) * T::eps();
+    // Zeroing it costs about the distance to the lock in the quaternion; keeping two
+    // outer angles that nearly cancel costs their rounding to the data's precision, up
+    // to an ulp of π between them. Computing in the data's own precision the band is one
+    // ulp of π (2 eps): a wider one (8 eps was used) breaks the 4-eps round trip. For
+    // float32 data computed in f64 the crossover is at about one float32 eps; the band is
+    // 1e-7 (0.84 float32 eps, scipy's lock tolerance). With the f64 band, outer angles
+    // near ±π that cancel to 3e-10 cost 1.0 float32 eps once rounded, against scipy's
+    // 0.98–0.997 over 25 000 small-angle rotations per proper sequence; with 1e-7 the
+    // two agree in every sequence.
+    let exact = (T::c(2.0) * T::eps()).max(T::c(GIMBAL_LOCK_TOL).min(data_eps));
     let (mut first, mut last);
     if mid.abs() <= exact || (mid - pi).abs() <= exact {
         let total = if mid.abs() <= exact { two * half_sum } else { two * half_diff };

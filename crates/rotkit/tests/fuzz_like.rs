@@ -147,3 +147,10 @@ fn euler_round_trip_near_proper_lock_at_pi() {
 fn fuzz_like_davenport() {
     run(10, 20, false, check_davenport::<f64>, check_davenport::<f32>);
 }
+
+#[test]
+fn fuzz_like_batch_f32() {
+    // The first byte sets the row count; the rest are f32 bit patterns (both shapes of
+    // input decode as f32 here).
+    run(11, 80, true, check_batch_f32, check_batch_f32);
+}

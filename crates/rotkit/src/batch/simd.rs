@@ -14,9 +14,9 @@
 //! beside the product rather than after it: on this Zen 1 machine the loops were bound
 //! by the latency of those chains. In f64 the rearrangements change a result by about
 //! 1e-16, far below the float32 rounding that follows; `tests/batch_kernels.rs` checks
-//! each lane bit for bit against the same formulas written with `f64::mul_add`. The last
-//! `len % 4` elements are padded to a block, so every element of a call takes the same
-//! path.
+//! each lane bit for bit against the same formulas written with `f64::mul_add`, and the
+//! `batch_f32` fuzz target against the portable loop. The last elements are padded to
+//! a block, so every element of a call takes the same path.
 //!
 //! x86-64 only, chosen at run time ([`available`]); elsewhere, and on CPUs without
 //! AVX2, the portable loops of `batch::so3` run (the same formulas unfused).
@@ -186,10 +186,10 @@ unsafe fn rotate_near_unit(q: Q4, v: V4) -> V4 {
     V4 { x: fma(k, fma(q.w, t.x, ut.x), v.x), y: fma(k, fma(q.w, t.y, ut.y), v.y), z: fma(k, fma(q.w, t.z, ut.z), v.z) }
 }
 
-/// Runs `block` on `n` rows in blocks of four; the last `n % 4` rows are copied into a
+/// Runs `block` on `n` rows in blocks of `L`; the last `n % L` rows are copied into a
 /// block padded with copies of its first row, and only those rows are written back.
 #[inline(always)]
-fn blocks<const L: usize, A: Copy, B: Copy, O: Copy>(a: &[A], b: &[B], out: &mut [O], mut block: impl FnMut(&[A; L], &[B; L], &mut [O; L])) {
+fn blocks<const L: usize, A: Copy, B: Copy, O: Copy + Default>(a: &[A], b: &[B], out: &mut [O], mut block: impl FnMut(&[A; L], &[B; L], &mut [O; L])) {
     let n = out.len();
     assert!(a.len() == n && b.len() == n, "simd: operand lengths differ");
     let full = n / L * L;
@@ -202,7 +202,7 @@ fn blocks<const L: usize, A: Copy, B: Copy, O: Copy>(a: &[A], b: &[B], out: &mut
     if !ot.is_empty() {
         let pad = |s: &[A]| -> [A; L] { core::array::from_fn(|i| s[if i < s.len() { i } else { 0 }]) };
         let (a4, b4) = (pad(at), core::array::from_fn(|i| bt[if i < bt.len() { i } else { 0 }]));
-        let mut o4 = [ot[0]; L];
+        let mut o4 = [O::default(); L];
         block(&a4, &b4, &mut o4);
         ot.copy_from_slice(&o4[..ot.len()]);
     }
