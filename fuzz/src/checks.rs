@@ -287,8 +287,16 @@ pub fn check_quat_algebra<T: F>(data: &[u8]) {
         assert!(!bad && inv.is_finite());
     }
     if q.is_finite() {
-        let _ = (q.exp(), q.log(), q.norm());
+        let _ = q.exp();
         assert!(q.norm() >= T::zero());
+        if q != Quaternion::zero() {
+            // log q = (ln|q|, θ n) with θ in [0, π]: finite for every finite non-zero q
+            // (a subnormal vector part at a half turn once gave NaN).
+            let l = q.log();
+            assert!(l.is_finite(), "log {q:?} = {l:?}");
+            let angle = (l.x.f().powi(2) + l.y.f().powi(2) + l.z.f().powi(2)).sqrt();
+            assert!(angle <= std::f64::consts::PI * (1.0 + 4.0 * T::eps().f()), "log {q:?}: angle {angle}");
+        }
     }
 }
 

@@ -275,3 +275,39 @@ mod with_f32 {
 mod with_f64 {
     quaternion_laws!(f64);
 }
+
+/// Regression (hypothesis, tests/test_quaternion_laws.py): a subnormal vector part near
+/// a half turn made `atan2(|v|, w)/|v|` overflow (π/2e-311) and `log` return NaN.
+#[test]
+fn log_of_a_half_turn_with_a_subnormal_vector_part_is_finite() {
+    use rotkit::Quaternion;
+    for q in [Quaternion::new(-1.0, 0.0, 0.0, 2.225073858507e-311), Quaternion::new(-3.0, 5e-324, -5e-324, 0.0)] {
+        let l = q.log();
+        assert!(l.to_wxyz().iter().all(|c| c.is_finite()), "log {q:?} = {l:?}");
+        assert!((l.x.powi(2) + l.y.powi(2) + l.z.powi(2)).sqrt() - std::f64::consts::PI < 1e-15, "angle of {l:?}");
+        let back = l.exp();
+        assert!((back - q).norm() <= 4.0 * f64::EPSILON * q.norm(), "exp(log {q:?}) = {back:?}");
+    }
+}
+
+#[test]
+fn log_of_a_half_turn_with_a_subnormal_vector_part_is_finite_in_f32() {
+    use rotkit::Quaternion;
+    let q = Quaternion::new(-1.0f32, 1e-45, 0.0, -3e-45);
+    let l = q.log();
+    assert!(l.to_wxyz().iter().all(|c| c.is_finite()), "log {q:?} = {l:?}");
+    let angle = (l.x.powi(2) + l.y.powi(2) + l.z.powi(2)).sqrt();
+    assert!((angle - std::f32::consts::PI).abs() <= 4.0 * f32::EPSILON, "angle of {l:?}");
+}
+
+/// Fuzz regression: `|q|` past the float maximum made `ln|q|` infinite.
+#[test]
+fn log_of_a_quaternion_whose_norm_exceeds_the_float_maximum_is_finite() {
+    use rotkit::Quaternion;
+    let q = Quaternion::new(f64::MAX, -1e-271, -f64::MAX / 4.0, -5e-324);
+    let l = q.log();
+    assert!(l.to_wxyz().iter().all(|c| c.is_finite()), "log {q:?} = {l:?}");
+    // ln|q| = ln(MAX) + ln(√(1 + 1/16))
+    let want = f64::MAX.ln() + 0.5 * (1.0f64 + 1.0 / 16.0).ln();
+    assert!((l.w - want).abs() <= 4.0 * f64::EPSILON * want, "{} against {want}", l.w);
+}

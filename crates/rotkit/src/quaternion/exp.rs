@@ -42,7 +42,13 @@ impl<T: Real> Quaternion<T> {
     pub fn log(self) -> Self {
         let n = norm3(self.x, self.y, self.z);
         let qn = self.norm();
-        let lw = qn.ln();
+        let lw = if qn.is_finite() {
+            qn.ln()
+        } else {
+            // |q| past the float maximum (finite components up to MAX each): the norm of
+            // q/2 (exact) is finite, and ln|q| = ln|q/2| + ln 2.
+            (self * T::c(0.5)).norm().ln() + T::LN_2()
+        };
         if n == T::zero() {
             if self.w < T::zero() {
                 return Self::new(lw, T::PI(), T::zero(), T::zero());
@@ -50,7 +56,19 @@ impl<T: Real> Quaternion<T> {
             return Self::new(lw, T::zero(), T::zero(), T::zero());
         }
         // atan2(n, w)/n stays accurate as n -> 0 (it tends to 1/w): no cancellation.
-        let s = n.atan2(self.w) / n;
+        let a = n.atan2(self.w);
+        let s = a / n;
+        if !s.is_finite() {
+            // A subnormal vector part near a half turn (w < 0): a/n overflows (π/2e-311),
+            // and inf·0 would give NaN. The unit direction first, then the angle; scaled
+            // up by 1/MIN_POSITIVE (a power of two: exact, and every component is below
+            // π/MAX here) so that the direction keeps its digits (|v| itself has too few
+            // of them down there: √2·5e-324 rounds to 5e-324).
+            let up = T::one() / T::min_positive_value();
+            let (x, y, z) = (self.x * up, self.y * up, self.z * up);
+            let m = norm3(x, y, z);
+            return Self::new(lw, a * (x / m), a * (y / m), a * (z / m));
+        }
         Self::new(lw, s * self.x, s * self.y, s * self.z)
     }
 
