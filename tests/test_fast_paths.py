@@ -268,3 +268,31 @@ def test_single_rows_come_back_one_dimensional_and_batches_two(dt):
     assert _rk.so3_to_rotvec(q[:1]).shape == (1, 3)
     want = (S.from_quat(q[0].astype(np.float64)) * S.from_quat(q[1].astype(np.float64))).as_quat()
     same_rotation((rk.Rotation.from_quat(q[0]) * rk.Rotation.from_quat(q[1])).as_quat()[None], want[None], 1e-6 if dt == np.float32 else 1e-15)
+
+
+def test_single_rotation_results_built_by_the_extension_are_whole_rotations():
+    """The single-rotation shortcuts have _rk build the Rotation (PyType_GenericAlloc and
+    the `_quat` slot): each result must be an ordinary instance, equal to the batch path."""
+    import gc
+    import pickle
+    import weakref
+
+    q = unit_quats(2, 9)
+    a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
+    e, v, m = np.array([0.3, -0.2, 0.1]), np.array([0.1, 0.2, -0.3]), a.as_matrix()
+    made = {
+        "from_quat": (a, rk.Rotation.from_quat(q[:1])),
+        "compose": (a * b, rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:])),
+        "inv": (a.inv(), rk.Rotation.from_quat(q[:1]).inv()),
+        "from_euler": (rk.Rotation.from_euler("ZYX", e), rk.Rotation.from_euler("ZYX", e[None])),
+        "from_rotvec": (rk.Rotation.from_rotvec(v), rk.Rotation.from_rotvec(v[None])),
+        "from_matrix": (rk.Rotation.from_matrix(m), rk.Rotation.from_matrix(m[None])),
+        "slerp": (a.slerp(b, 0.25), rk.Rotation.from_quat(q[:1]).slerp(rk.Rotation.from_quat(q[1:]), 0.25)),
+    }
+    for name, (one, batch) in made.items():
+        assert type(one) is rk.Rotation, name
+        assert one.single and not batch.single, name
+        np.testing.assert_array_equal(one.as_quat(), batch.as_quat()[0], err_msg=name)
+        assert gc.is_tracked(one), name
+        assert weakref.ref(one)() is one, name
+        np.testing.assert_array_equal(pickle.loads(pickle.dumps(one)).as_quat(), one.as_quat(), err_msg=name)

@@ -122,9 +122,11 @@ class Rotation:
         if nd == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         # _rk gives (4,) for (4,) and (n, 4) for (n, 4): a reshape (a NumPy view, a
-        # fifth of a single-rotation call) only for more leading dimensions.
-        r = _rk.so3_from_quat(q, bool(scalar_first))
-        return _wrap(r if nd <= 2 else r.reshape(q.shape))
+        # fifth of a single-rotation call) only for more leading dimensions. Given the
+        # class, _rk also builds the Rotation (cheaper than from here).
+        if nd <= 2:
+            return _rk.so3_from_quat(q, bool(scalar_first), Rotation)
+        return _wrap(_rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape))
 
     @staticmethod
     def from_matrix(matrix, *, assume_valid: bool = False) -> "Rotation":
@@ -139,7 +141,7 @@ class Rotation:
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
         if m.ndim == 2:  # one matrix: a (9,) row in, a (4,) row out
-            return _wrap(_rk.so3_from_matrix(m.reshape(9)))
+            return _rk.so3_from_matrix(m.reshape(9), Rotation)
         return _wrap(_rk.so3_from_matrix(flat(m, 9)).reshape(m.shape[:-2] + (4,)))
 
     @staticmethod
@@ -148,8 +150,9 @@ class Rotation:
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
-        r = _rk.so3_from_rotvec(v)
-        return _wrap(r if v.ndim <= 2 else r.reshape(v.shape[:-1] + (4,)))
+        if v.ndim <= 2:
+            return _rk.so3_from_rotvec(v, Rotation)
+        return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
     def from_mrp(mrp) -> "Rotation":
@@ -187,8 +190,9 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
-        out = _rk.so3_from_euler(seq, a)  # checks `seq` itself
-        return _wrap(out if a.ndim <= 2 else out.reshape(a.shape[:-1] + (4,)))
+        if a.ndim <= 2:
+            return _rk.so3_from_euler(seq, a, Rotation)  # checks `seq` itself
+        return _wrap(_rk.so3_from_euler(seq, a).reshape(a.shape[:-1] + (4,)))
 
     @staticmethod
     def from_davenport(axes, order: str, angles, degrees: bool = False) -> "Rotation":
@@ -361,10 +365,9 @@ class Rotation:
             return NotImplemented
         a, b = self._quat, other._quat
         if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
-            # One rotation each: the common case in control loops, kept to one call.
-            r = _new(Rotation)
-            r._quat = _rk.so3_compose(a, b)
-            return r
+            # One rotation each: the common case in control loops, kept to one call
+            # (which also builds the result).
+            return _rk.so3_compose(a, b, Rotation)
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
         sa, sb = a.shape[:-1], b.shape[:-1]
@@ -376,10 +379,9 @@ class Rotation:
     def inv(self) -> "Rotation":
         """The inverse rotations."""
         q = self._quat
-        r = _new(Rotation)
-        res = _rk.so3_inverse(q)
-        r._quat = res if q.ndim <= 2 else res.reshape(q.shape)
-        return r
+        if q.ndim <= 2:
+            return _rk.so3_inverse(q, Rotation)
+        return _wrap(_rk.so3_inverse(q).reshape(q.shape))
 
     def __pow__(self, n, modulus=None) -> "Rotation":
         """``R ** n``: the rotation about the same axis by ``n`` times its angle in [0, π].
@@ -453,7 +455,7 @@ class Rotation:
             # One rotation each and a Python float: straight to the kernel.
             if not math.isfinite(t):
                 raise ValueError("t[0] has a non-finite component (NaN or inf); expected finite values")
-            return _wrap(_rk.so3_slerp_one(a, b, t, False))
+            return _rk.so3_slerp_one(a, b, t, False, Rotation)
         tt = as_real(t, "t")
         check_finite(tt, "t")
         dt = common_dtype(a, b)

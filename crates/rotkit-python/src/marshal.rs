@@ -250,3 +250,20 @@ pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize
         imp::<f64>(py, src, cols_out)
     }
 }
+
+/// `value` as the `_quat` of a new instance of `cls` (the Python `Rotation`), or `value`
+/// itself when `cls` is None.
+///
+/// For the single-rotation shortcuts: building the instance here costs a fifth of what
+/// `object.__new__(Rotation)` and the attribute store cost from Python (0.3 µs on this
+/// machine, a fifth of a single compose). Equivalent to `object.__new__(cls)`: a Python
+/// class's `tp_alloc` is `PyType_GenericAlloc`, which zeroes the slots and tracks the
+/// object for the garbage collector.
+pub fn rotation<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    let Some(cls) = cls else { return Ok(value) };
+    let py = cls.py();
+    // SAFETY: `cls` is a live type object; a null return carries the Python error.
+    let obj = unsafe { Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyType_GenericAlloc(cls.as_type_ptr(), 0))? };
+    obj.setattr(pyo3::intern!(py, "_quat"), value)?;
+    Ok(obj)
+}

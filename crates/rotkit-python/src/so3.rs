@@ -2,11 +2,12 @@
 
 use crate::errors::{batch_error, value_error};
 use crate::marshal::{
-    binary, broadcast_len, input, is_f32, output, output_given, rows, rows_mut, run, try_unary, unary, Float,
+    binary, broadcast_len, input, is_f32, output, output_given, rotation, rows, rows_mut, run, try_unary, unary, Float,
 };
 use crate::quat::float_fn;
 use numpy::PyArrayMethods;
 use pyo3::prelude::*;
+use pyo3::types::PyType;
 use rotkit::batch::so3 as k;
 use rotkit::EulerSeq;
 
@@ -52,10 +53,24 @@ fn powf<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, t: &Bound<'py, Py
     binary::<T, 4, 1, 4>(py, ("self", a), ("t", t), |q, t, o| k::powf(q, t.as_flattened(), o))
 }
 
-float_fn!(so3_compose, compose, (a, b));
-float_fn!(so3_inverse, inverse, (q));
-float_fn!(so3_from_matrix, from_matrix, (m));
-float_fn!(so3_from_rotvec, from_rotvec, (v));
+/// [`float_fn`] with a trailing `cls=None`: the result as a new `cls` instance
+/// ([`rotation`]) when given, for the single-rotation shortcuts of `Rotation`.
+macro_rules! rotation_fn {
+    ($name:ident, $imp:ident, ($($arg:ident),*)) => {
+        #[pyfunction]
+        #[pyo3(signature = ($($arg),*, cls=None))]
+        fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+            let first = [$($arg),*][0];
+            let r = if is_f32(first) { $imp::<f32>(py, $($arg),*)?.into_any() } else { $imp::<f64>(py, $($arg),*)?.into_any() };
+            rotation(cls, r)
+        }
+    };
+}
+
+rotation_fn!(so3_compose, compose, (a, b));
+rotation_fn!(so3_inverse, inverse, (q));
+rotation_fn!(so3_from_matrix, from_matrix, (m));
+rotation_fn!(so3_from_rotvec, from_rotvec, (v));
 float_fn!(so3_to_rotvec, to_rotvec, (q));
 float_fn!(so3_from_mrp, from_mrp, (p));
 float_fn!(so3_to_mrp, to_mrp, (q));
@@ -71,11 +86,13 @@ macro_rules! dispatch {
 
 /// Normalizes `(n, 4)` quaternions into rotations stored `[x, y, z, w]`.
 #[pyfunction]
-fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (q, scalar_first, cls=None))]
+fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyAny>> {
         try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
     }
-    dispatch!(q, imp(py, q, scalar_first))
+    let r: PyResult<Bound<'py, PyAny>> = dispatch!(q, imp(py, q, scalar_first));
+    rotation(cls, r?)
 }
 
 /// The stored quaternions, optionally canonical and/or scalar first.
@@ -163,7 +180,8 @@ fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
 
 /// From `(n, len(seq))` Euler angles in radians.
 #[pyfunction]
-fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (seq, angles, cls=None))]
+fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let f = |i: &[T], o: &mut [[T; 4]]| k::from_euler(&s, i, o);
         match s.len() {
@@ -173,7 +191,8 @@ fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>) -
         }
     }
     let s = parse_seq(seq)?;
-    dispatch!(angles, imp(py, s, angles))
+    let r: PyResult<Bound<'py, PyAny>> = dispatch!(angles, imp(py, s, angles));
+    rotation(cls, r?)
 }
 
 /// To `(n, 3)` Euler angles in radians, and whether any rotation was at gimbal lock.
@@ -265,12 +284,21 @@ fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>,
 /// Slerp (or nlerp) of one `(4,)` rotation to another at a finite real `t`: the
 /// single-rotation shortcut of [`so3_slerp`], with no `(n, 1)` array for `t`.
 #[pyfunction]
-fn so3_slerp_one<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: f64, normalized_linear: bool) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (a, b, t, normalized_linear, cls=None))]
+fn so3_slerp_one<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    t: f64,
+    normalized_linear: bool,
+    cls: Option<&Bound<'py, PyType>>,
+) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: f64, nl: bool) -> PyResult<Bound<'py, PyAny>> {
         let tt = [T::c(t)];
         binary::<T, 4, 4, 4>(py, ("self", a), ("other", b), |x, y, o| if nl { k::nlerp(x, y, &tt, o) } else { k::slerp(x, y, &tt, o) })
     }
-    dispatch!(a, imp(py, a, b, t, normalized_linear))
+    let r: PyResult<Bound<'py, PyAny>> = dispatch!(a, imp(py, a, b, t, normalized_linear));
+    rotation(cls, r?)
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
