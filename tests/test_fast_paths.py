@@ -296,3 +296,16 @@ def test_single_rotation_results_built_by_the_extension_are_whole_rotations():
         assert gc.is_tracked(one), name
         assert weakref.ref(one)() is one, name
         np.testing.assert_array_equal(pickle.loads(pickle.dumps(one)).as_quat(), one.as_quat(), err_msg=name)
+
+
+def test_single_quaternion_results_built_by_the_extension_are_whole_quaternions():
+    import gc
+    import pickle
+
+    p, q = rk.Quaternion(1.0, 2.0, 3.0, 4.0), rk.Quaternion(0.5, -1.0, 0.25, 2.0)
+    # p q by the Hamilton table: w = 0.5 + 2 - 0.75 - 8, x = 1 - 1 + 6 - 1, y = 1.5 - 4 + 0.25 - 4, z = 2 + 0.5 + 3 + 2.
+    for name, got, want in [("p*q", p * q, (-6.25, 5.0, -6.25, 7.5)), ("conj", p.conj(), (1.0, -2.0, -3.0, -4.0))]:
+        assert type(got) is rk.Quaternion, name
+        assert gc.is_tracked(got), name
+        np.testing.assert_array_equal(got.wxyz, want, err_msg=name)
+        np.testing.assert_array_equal(pickle.loads(pickle.dumps(got)).wxyz, got.wxyz, err_msg=name)

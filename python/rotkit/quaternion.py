@@ -180,9 +180,8 @@ class Quaternion:
             # One quaternion each: _rk returns shape (4,) for (4,) inputs.
             if a.dtype is b.dtype:
                 if a.ndim == 1 and b.ndim == 1:
-                    q = _new(Quaternion)
-                    q._q = _rk.quat_mul(a, b)
-                    return q
+                    # _rk builds the result, too (cheaper than from here).
+                    return _rk.quat_mul(a, b, Quaternion)
                 if a.shape == b.shape:
                     return _wrap(_rk.quat_mul(a, b).reshape(a.shape))
         if isinstance(other, Quaternion):
@@ -278,10 +277,9 @@ class Quaternion:
     def conj(self) -> "Quaternion":
         """The conjugate ``w − x i − y j − z k``."""
         a = self._q
-        q = _new(Quaternion)
-        r = _rk.quat_conj(a)
-        q._q = r if a.ndim <= 2 else r.reshape(a.shape)
-        return q
+        if a.ndim <= 2:
+            return _rk.quat_conj(a, Quaternion)
+        return _wrap(_rk.quat_conj(a).reshape(a.shape))
 
     conjugate = conj
 

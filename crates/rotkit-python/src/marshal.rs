@@ -260,10 +260,24 @@ pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize
 /// class's `tp_alloc` is `PyType_GenericAlloc`, which zeroes the slots and tracks the
 /// object for the garbage collector.
 pub fn rotation<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let Some(cls) = cls else { return Ok(value) };
+    match cls {
+        None => Ok(value),
+        Some(cls) => instance(cls, pyo3::intern!(cls.py(), "_quat"), value),
+    }
+}
+
+/// [`rotation`] for `rotkit.Quaternion`, whose slot is `_q`.
+pub fn quaternion<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    match cls {
+        None => Ok(value),
+        Some(cls) => instance(cls, pyo3::intern!(cls.py(), "_q"), value),
+    }
+}
+
+fn instance<'py>(cls: &Bound<'py, pyo3::types::PyType>, slot: &Bound<'py, pyo3::types::PyString>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let py = cls.py();
     // SAFETY: `cls` is a live type object; a null return carries the Python error.
     let obj = unsafe { Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyType_GenericAlloc(cls.as_type_ptr(), 0))? };
-    obj.setattr(pyo3::intern!(py, "_quat"), value)?;
+    obj.setattr(slot, value)?;
     Ok(obj)
 }

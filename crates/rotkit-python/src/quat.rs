@@ -47,8 +47,22 @@ fn right_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResu
     unary::<T, 4, 16>(py, "q", a, k::right_matrix_wxyz)
 }
 
-float_fn!(quat_mul, mul, (p, q));
-float_fn!(quat_conj, conj, (q));
+/// [`float_fn`] with a trailing `cls=None`: the result as a new `cls` (`Quaternion`)
+/// instance when given ([`crate::marshal::quaternion`]), for the single-quaternion shortcuts.
+macro_rules! quaternion_fn {
+    ($name:ident, $imp:ident, ($($arg:ident),*)) => {
+        #[pyfunction]
+        #[pyo3(signature = ($($arg),*, cls=None))]
+        fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, pyo3::types::PyType>>) -> PyResult<Bound<'py, PyAny>> {
+            let first = [$($arg),*][0];
+            let r = if is_f32(first) { $imp::<f32>(py, $($arg),*)?.into_any() } else { $imp::<f64>(py, $($arg),*)?.into_any() };
+            crate::marshal::quaternion(cls, r)
+        }
+    };
+}
+
+quaternion_fn!(quat_mul, mul, (p, q));
+quaternion_fn!(quat_conj, conj, (q));
 float_fn!(quat_norm, norm, (q));
 float_fn!(quat_inverse, inverse, (q));
 float_fn!(quat_normalize, normalize, (q));
