@@ -364,7 +364,10 @@ pub fn check_davenport<T: F>(data: &[u8]) {
 /// errs exactly on a zero or non-finite row and stores unit rows (within 4 eps); the
 /// two paths of `compose` give unit results that agree to an ulp; `apply` errs exactly
 /// when the portable path's result is not finite, and otherwise the two agree to an
-/// ulp of `|v|`.
+/// ulp of `|v|`; `to_euler` (float32 data in f64, with the float32 lock band) gives finite
+/// angles in range that `from_euler` turns back into the same rotation within 4 eps.
+const T32_EPS: f64 = f32::EPSILON as f64;
+
 pub fn check_batch_f32(data: &[u8]) {
     use rotkit::batch::so3;
     let mut r = Reader::new(data);
@@ -397,6 +400,22 @@ pub fn check_batch_f32(data: &[u8]) {
             let d = (f64::from(fast[i][k]) - f64::from(slow[0][k])).abs();
             assert!(d <= ulp(1.0), "compose row {i}: {:?} (AVX2) against {:?} (portable)", fast[i], slow[0]);
         }
+    }
+    // Euler angles of the float32 rotations, computed in f64 (with the float32 lock band)
+    // and rounded: finite, in range, and back to the same rotation within 4 eps.
+    let si = (r.byte() % 24) as usize;
+    let s = if si < 12 { SEQS[si].to_string() } else { SEQS[si - 12].to_lowercase() };
+    let seq = EulerSeq::parse(&s).expect("a valid sequence");
+    let mut ang = vec![[0.0f32; 3]; n];
+    so3::to_euler(&seq, &q, &mut ang).expect("3 axes");
+    let mut back = vec![[0.0f32; 4]; n];
+    so3::from_euler(&seq, ang.as_flattened(), &mut back).expect("finite angles");
+    for i in 0..n {
+        let pi = std::f64::consts::PI * (1.0 + 4.0 * f64::from(f32::EPSILON));
+        assert!(finite(&ang[i]) && ang[i].iter().all(|a| f64::from(*a).abs() <= pi), "{s}: as_euler({:?}) = {:?}", q[i], ang[i]);
+        let u = |x: &[f32; 4]| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*x));
+        let d = rot_dist(u(&q[i]), u(&back[i])) / T32_EPS;
+        assert!(d <= 4.0, "{s}: from_euler(as_euler({:?})) = {:?} via {:?} is {d} eps off", q[i], back[i], ang[i]);
     }
     for inverse in [false, true] {
         let mut fast = vec![[0.0f32; 3]; n];
