@@ -168,11 +168,7 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
         n
     );
     match (a.len() == n, b.len() == n) {
-        (true, true) => zip_chunks(a, b, out, |o, a, b| {
-            for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-                *o = f(a, b);
-            }
-        }),
+        (true, true) => zip_chunks(a, b, out, each(f)),
         (true, false) => map(a, out, |a| f(a, &b[0])),
         (false, true) => map(b, out, |b| f(&a[0], b)),
         (false, false) => {
@@ -188,18 +184,17 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
 pub fn zip_chunks<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], g: impl Fn(&mut [O], &[A], &[B]) + Sync) {
     let n = out.len();
     assert!(a.len() == n && b.len() == n, "zip_chunks: operand lengths {} and {} differ from {}", a.len(), b.len(), n);
-    let serial = &g;
-    let (p, split) = probe(n, |p| serial(&mut out[..p], &a[..p], &b[..p]));
+    let (p, split) = probe(n, |p| g(&mut out[..p], &a[..p], &b[..p]));
     let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
     if split {
         pool().install(|| {
             out.par_chunks_mut(CHUNK)
                 .zip(a.par_chunks(CHUNK))
                 .zip(b.par_chunks(CHUNK))
-                .for_each(|((o, a), b)| serial(o, a, b))
+                .for_each(|((o, a), b)| g(o, a, b))
         });
     } else {
-        serial(out, a, b);
+        g(out, a, b);
     }
 }
 

@@ -131,13 +131,13 @@ fn as_f32_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f32; K
 
 /// One composition, as [`compose`] computes it.
 #[inline(always)]
-pub(super) fn compose_one<T: Real>(a: &Q<T>, b: &Q<T>) -> Q<T> {
+fn compose_one<T: Real>(a: &Q<T>, b: &Q<T>) -> Q<T> {
     o::<T>(rw(a) * rw(b))
 }
 
 /// One vector turned, as [`apply`] computes it for equal lengths.
 #[inline(always)]
-pub(super) fn apply_one<T: Real>(q: &Q<T>, v: &V<T>, inverse: bool) -> V<T> {
+fn apply_one<T: Real>(q: &Q<T>, v: &V<T>, inverse: bool) -> V<T> {
     if inverse {
         nv::<T>(r(q).inverse_rotate(wv(v)))
     } else {
@@ -162,7 +162,7 @@ pub fn inverse<T: Real>(q: &[Q<T>], out: &mut [Q<T>]) {
 /// Widened as [`compose`] is, with the same AVX2 build for equal lengths. One rotation
 /// for many vectors builds its matrix once and turns each vector by it in f64.
 pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Result<(), Fail> {
-    let bad = |o: &V<T>| !(o[0].is_finite() && o[1].is_finite() && o[2].is_finite());
+    let bad = not_finite::<T, 3>;
     let hit = if q.len() == 1 && v.len() != 1 {
         // One rotation for many vectors: build its matrix once.
         let r0 = if inverse { r(&q[0]).inverse() } else { r(&q[0]) };
@@ -199,13 +199,18 @@ fn apply_simd<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) 
     #[cfg(target_arch = "x86_64")]
     if q.len() == out.len() && v.len() == out.len() && super::simd::available() {
         if let (Some(q), Some(v), Some(o)) = (as_f32(q), as_f32(v), as_f32_mut(out)) {
-            let bad = |o: &V<f32>| !(o[0].is_finite() && o[1].is_finite() && o[2].is_finite());
             // SAFETY: the CPU has AVX2 and FMA (checked above).
-            return Some(super::zip_check(q, v, o, |o, q, v| unsafe { super::simd::apply(q, v, inverse, o) }, bad));
+            return Some(super::zip_check(q, v, o, |o, q, v| unsafe { super::simd::apply(q, v, inverse, o) }, not_finite::<f32, 3>));
         }
     }
     let _ = (q, v, inverse, out);
     None
+}
+
+/// Whether a row has a NaN or inf.
+#[inline(always)]
+fn not_finite<T: Real, const K: usize>(row: &[T; K]) -> bool {
+    !row.iter().all(|c| c.is_finite())
 }
 
 /// Errors at the first vector with a NaN or inf, reading only.
@@ -347,7 +352,7 @@ pub fn nlerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
 /// (split over the pool for long inputs), cheap next to the kernel, so that nothing is
 /// written for bad input.
 fn first_non_finite<T: Real, const K: usize>(rows: &[[T; K]], what: &'static str) -> Result<(), Fail> {
-    match find_first(rows, |r| !r.iter().all(|c| c.is_finite())) {
+    match find_first(rows, not_finite) {
         Some(i) => Err((i, Error::NonFinite { what })),
         None => Ok(()),
     }
