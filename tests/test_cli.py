@@ -164,7 +164,9 @@ def test_compose_section_11_example_2():
     np.testing.assert_allclose(out["quat"], [0.61303744, 0.23035401, 0.19328996, 0.73058957], atol=5e-9)
     out = json.loads(ok("compose", "--degrees", "euler:ZYX:68,122,248", "x:-248", "--to", "euler:ZYX", "--format", "json"))
     want = (SR.from_euler("ZYX", [68, 122, 248], degrees=True) * SR.from_euler("x", -248, degrees=True)).as_euler("ZYX", degrees=True)
-    np.testing.assert_allclose(out["euler"], want, atol=1e-10)
+    # The third angle is ±180° to rounding: which sign comes out is rounding noise in
+    # either library, so the angles are compared on the circle.
+    np.testing.assert_allclose((np.asarray(out["euler"]) - want + 180) % 360 - 180, 0, atol=1e-10)
 
 
 def test_precision_flag_fixes_digits():

@@ -47,7 +47,7 @@ impl<'a> Reader<'a> {
 }
 
 /// A float type the checks run over.
-pub trait F: Real {
+pub trait F: Real<Wide = f64> {
     fn read(r: &mut Reader) -> Self;
     fn f(self) -> f64 {
         self.to_f64().unwrap()
@@ -225,6 +225,16 @@ pub fn check_euler<T: F>(data: &[u8]) {
         let back = seq.to_rotation(&ang);
         let d = rot_dist(u, back) / T::eps().f();
         assert!(d <= 16.0, "{s}: from_euler(as_euler({u:?})) is {d} eps off");
+        // The batch kernel (its own atan2, the double-angle middle angle, AVX2 where
+        // the CPU has it): the same checks.
+        let mut out = [[T::zero(); 3]];
+        rotkit::batch::so3::to_euler(&seq, &[u.quaternion().to_xyzw()], &mut out).expect("3 axes");
+        let b = out[0];
+        assert!(finite(&b), "{s}: batch as_euler({u:?}) = {b:?}");
+        assert!(b[0].f().abs() <= pi && b[2].f().abs() <= pi, "{s}: batch outer angles {b:?}");
+        assert!(b[1].f() >= lo - 4.0 * T::eps().f() && b[1].f() <= hi, "{s}: batch middle angle {b:?}");
+        let d = rot_dist(u, seq.to_rotation(&b)) / T::eps().f();
+        assert!(d <= 16.0, "{s}: from_euler(batch as_euler({u:?})) is {d} eps off");
     }
 }
 

@@ -49,11 +49,27 @@ fn simd_available() -> bool {
     rotkit::batch::simd_available()
 }
 
+/// `atan2(y, x)` of `(n, 2)` float64 rows `[y, x]` by the kernels' own `atan2`
+/// (`rotkit::batch::vmath`), for its accuracy test; not part of the API.
+#[pyfunction]
+fn _atan2<'py>(py: Python<'py>, yx: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    marshal::try_unary::<f64, 2, 1>(py, "yx", yx, |i, o| {
+        let (y, x): (Vec<f64>, Vec<f64>) = i.iter().map(|r| (r[0], r[1])).unzip();
+        let mut t = vec![0.0; i.len()];
+        rotkit::batch::vmath::atan2_slice(&y, &x, &mut t)?;
+        for (o, t) in o.iter_mut().zip(t) {
+            o[0] = t;
+        }
+        Ok(())
+    })
+}
+
 #[pymodule]
 fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(simd_available, m)?)?;
+    m.add_function(wrap_pyfunction!(_atan2, m)?)?;
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
     m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;
     quat::register(m)?;

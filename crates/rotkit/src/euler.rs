@@ -161,6 +161,22 @@ impl EulerSeq {
     }
 }
 
+/// `a b − c d` with one rounding plus an ulp (Kahan's algorithm with an FMA).
+#[inline(always)]
+pub(crate) fn diff_prod<T: Real>(a: T, b: T, c: T, d: T) -> T {
+    let w = c * d;
+    let e = (-c).mul_add(d, w);
+    a.mul_add(b, -w) + e
+}
+
+/// `a b + c d`, as [`diff_prod`].
+#[inline(always)]
+pub(crate) fn sum_prod<T: Real>(a: T, b: T, c: T, d: T) -> T {
+    let w = c * d;
+    let e = c.mul_add(d, -w);
+    a.mul_add(b, w) + e
+}
+
 /// The elementary rotation by `angle` about axis `axis` (0 = x, 1 = y, 2 = z).
 #[inline(always)]
 fn elementary<T: Real>(axis: usize, angle: T) -> Quaternion<T> {
@@ -183,8 +199,6 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     // |a|, |b|, |c|, |d| ≤ 2 for a unit quaternion, so the plain square roots cannot
     // overflow, and they vectorize where `hypot` is a libm call.
     let mid = two * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
-    let half_sum = b.atan2(a);
-    let half_diff = d.atan2(c);
     // Never below the `exact` threshold: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a
     // rotation whose third angle is zeroed must also be reported as locked.
     let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * data_eps.max(T::eps()));
@@ -205,7 +219,8 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     let exact = (T::c(2.0) * T::eps()).max(T::c(GIMBAL_LOCK_TOL).min(data_eps));
     let (mut first, mut last);
     if mid.abs() <= exact || (mid - pi).abs() <= exact {
-        let total = if mid.abs() <= exact { two * half_sum } else { two * half_diff };
+        // 2 arg(a + ib) near 0, 2 arg(c + id) near π, in [−2π, 2π].
+        let total = if mid.abs() <= exact { two * b.atan2(a) } else { two * d.atan2(c) };
         if extrinsic {
             // written order = extrinsic order; the third written angle is `last`.
             first = if mid.abs() <= exact { total } else { -total };
@@ -216,13 +231,18 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
             last = total;
         }
     } else {
-        first = half_sum - half_diff;
-        last = half_sum + half_diff;
+        // The half-angle difference and sum, arg(a + ib) ∓ arg(c + id), each as one
+        // `atan2` of the product (a + ib)(c ∓ id): in (−π, π] with a single rounding,
+        // where the difference of two `atan2`s and its wrap rounded three times (2.5 eps
+        // of error on random rotations; this gives 1.2). The products are Kahan's FMA
+        // forms, exact to about an ulp.
+        first = diff_prod(b, c, a, d).atan2(sum_prod(a, c, b, d));
+        last = sum_prod(a, d, b, c).atan2(diff_prod(a, c, b, d));
     }
     last = last * sign;
     let mid = mid - lamb;
-    // Into [−π, π]. Both outer angles are sums of two half-angles in [−π, π], so one
-    // turn at most; an angle already in range is left untouched. (`(x + π) mod 2π − π`
+    // Into [−π, π]: only the doubled angles of the lock can leave it, by one turn at
+    // most; an angle already in range is left untouched. (`(x + π) mod 2π − π`
     // rounded x to an ulp of π: 3.4 eps where this gives 2.5, over 2·10⁵ rotations.)
     let wrap = |x: T| {
         if x > pi {

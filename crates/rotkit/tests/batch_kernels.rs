@@ -226,7 +226,18 @@ macro_rules! batch_laws {
                 let s = EulerSeq::parse(seq).unwrap();
                 let mut ang = vec![[T::zero(); 3]; n];
                 batch::so3::to_euler(&s, &a, &mut ang).unwrap();
-                assert!((0..n).all(|i| ang[i] == st(s.from_rotation_of(rot(&a[i]), T::eps().widen()).unwrap().0)), "{seq}");
+                // The kernel's formula is the core's with its own `atan2` (about 0.5 ulp,
+                // as libm's) and the middle angle by the double angle: the same angles
+                // to a few roundings of π.
+                let tol = 4.0 * T::eps().widen() * std::f64::consts::PI;
+                for i in 0..n {
+                    let want = s.from_rotation_of(rot(&a[i]), T::eps().widen()).unwrap().0;
+                    for k in 0..3 {
+                        let d = (ang[i][k].widen() - want[k]).abs();
+                        let d = d.min((d - std::f64::consts::TAU).abs());
+                        assert!(d <= tol, "{seq} row {i}: {:?} against {want:?}", ang[i]);
+                    }
+                }
                 let flat: Vec<T> = ang.iter().flatten().copied().collect();
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::from_euler(&s, &flat, &mut q).unwrap();

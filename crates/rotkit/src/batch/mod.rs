@@ -13,6 +13,7 @@ pub mod so2;
 pub mod so3;
 pub mod interp;
 mod simd;
+pub mod vmath;
 
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -108,17 +109,23 @@ pub fn simd_available() -> bool {
 /// `out[i] = f(inp[i])`.
 pub fn map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Sync) {
     assert_eq!(inp.len(), out.len(), "map: input and output lengths differ");
-    let serial = |o: &mut [O], i: &[I]| {
+    map_chunks(inp, out, |o, i| {
         for (o, i) in o.iter_mut().zip(i) {
             *o = f(i);
         }
-    };
-    let (p, split) = probe(inp.len(), |p| serial(&mut out[..p], &inp[..p]));
+    });
+}
+
+/// `g(out, inp)` over chunks: the driver of [`map`], for kernels that take a whole
+/// chunk at a time (the AVX2 ones).
+pub fn map_chunks<I: Sync, O: Send>(inp: &[I], out: &mut [O], g: impl Fn(&mut [O], &[I]) + Sync) {
+    assert_eq!(inp.len(), out.len(), "map_chunks: input and output lengths differ");
+    let (p, split) = probe(inp.len(), |p| g(&mut out[..p], &inp[..p]));
     let (out, inp) = (&mut out[p..], &inp[p..]);
     if split {
-        pool().install(|| out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| serial(o, i)));
+        pool().install(|| out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| g(o, i)));
     } else {
-        serial(out, inp);
+        g(out, inp);
     }
 }
 

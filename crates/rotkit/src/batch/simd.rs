@@ -251,3 +251,26 @@ pub unsafe fn apply(q: &[Q], v: &[V], inverse: bool, out: &mut [V]) {
         store_v(o, rotate_near_unit(r, load_v(v)));
     });
 }
+
+/// [`so3::euler_serial`](super::so3::euler_serial) compiled for AVX2 + FMA: written as
+/// a plain loop of branch-free f64 code, which the compiler vectorizes four lanes wide.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(
+    q: &[[T; 4]],
+    out: &mut [[T; 3]],
+    p: &super::so3::EulerPlan,
+) -> bool {
+    super::so3::euler_serial::<T, I, J, SYM>(q, out, p)
+}
+
+/// [`vmath::atan2_serial`](super::vmath::atan2_serial) compiled for AVX2 + FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn atan2_loop(y: &[f64], x: &[f64], out: &mut [f64]) {
+    super::vmath::atan2_serial(y, x, out)
+}

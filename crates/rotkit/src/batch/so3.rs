@@ -5,7 +5,7 @@
 //! once on store: see [`Real::Wide`]. For f64 that is the identity.
 
 use super::{find_first, map, map_check, try_map, zip_map, zip_map_check};
-use crate::euler::{davenport_to_rotation, rotation_to_davenport_of};
+use crate::euler::{davenport_to_rotation, diff_prod, rotation_to_davenport_of, sum_prod};
 use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -273,21 +273,186 @@ pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) -> Re
 }
 
 /// To Euler angles of a 3-axis sequence. Returns whether any rotation was at gimbal lock.
-pub fn to_euler<T: Real>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>]) -> Result<bool, Error> {
+///
+/// Bernardes & Viollet's method (as [`EulerSeq::from_rotation`]), arranged for a loop
+/// that vectorizes: the half-angle sum and difference of the outer angles are taken as
+/// one `atan2` each of the products `(a + ib)(c ∓ id)` (Kahan's FMA forms, so the
+/// arguments are exact to an ulp), which puts them in (−π, π] with no wrap and one
+/// rounding; the `atan2` is [`super::vmath::atan2`] (about 0.5 ulp, no libm call). The
+/// formula is invariant under scaling the quaternion, so float32 data are widened and
+/// used as they are. On x86-64 with AVX2 the loop is compiled for AVX2 + FMA.
+pub fn to_euler<T: Real<Wide = f64>>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>]) -> Result<bool, Error> {
     if seq.len() != 3 {
         return seq.from_rotation(UnitQuaternion::<T>::identity()).map(|_| false);
     }
+    let ax = seq.axes();
+    let intrinsic = seq.is_intrinsic();
+    // The extrinsic order; intrinsic is its reverse.
+    let (i, j, k0) = if intrinsic { (ax[2], ax[1], ax[0]) } else { (ax[0], ax[1], ax[2]) };
     let data_eps = T::eps().widen();
+    let plan = EulerPlan {
+        extrinsic: !intrinsic,
+        // The bands of `euler::angles_from_abcd`, with the same reasons.
+        exact: (2.0 * f64::EPSILON).max(crate::euler::GIMBAL_LOCK_TOL.min(data_eps)),
+        tol: crate::euler::GIMBAL_LOCK_TOL.max(8.0 * data_eps.max(f64::EPSILON)),
+    };
     let locked = AtomicBool::new(false);
-    map(q, out, |a| {
-        // len() == 3 was checked, so from_rotation cannot fail.
-        let (ang, lock) = seq.from_rotation_of(r(a), data_eps).unwrap_or(([num_traits::Float::nan(); 3], false));
-        if lock {
-            locked.store(true, Ordering::Relaxed);
-        }
-        nv::<T>(ang)
-    });
+    macro_rules! run {
+        ($i:literal, $j:literal, $sym:literal) => {
+            super::map_chunks(q, out, |o, a| {
+                if euler_loop::<T, $i, $j, $sym>(a, o, &plan) {
+                    locked.store(true, Ordering::Relaxed);
+                }
+            })
+        };
+    }
+    match (i, j, i == k0) {
+        (0, 1, false) => run!(0, 1, false),
+        (0, 2, false) => run!(0, 2, false),
+        (1, 0, false) => run!(1, 0, false),
+        (1, 2, false) => run!(1, 2, false),
+        (2, 0, false) => run!(2, 0, false),
+        (2, 1, false) => run!(2, 1, false),
+        (0, 1, true) => run!(0, 1, true),
+        (0, 2, true) => run!(0, 2, true),
+        (1, 0, true) => run!(1, 0, true),
+        (1, 2, true) => run!(1, 2, true),
+        (2, 0, true) => run!(2, 0, true),
+        _ => run!(2, 1, true),
+    }
     Ok(locked.into_inner())
+}
+
+/// The per-call constants of [`to_euler`]'s element formula.
+#[derive(Clone, Copy)]
+pub(super) struct EulerPlan {
+    /// Angles returned in the extrinsic order (else reversed, for intrinsic sequences).
+    extrinsic: bool,
+    /// Within this of the lock, the third angle is set to 0.
+    exact: f64,
+    /// Within this of the lock, the rotation is reported as locked.
+    tol: f64,
+}
+
+/// [`euler_one`] over a chunk, compiled for AVX2 + FMA where the CPU has them.
+fn euler_loop<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(q: &[Q<T>], out: &mut [V<T>], p: &EulerPlan) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        return unsafe { super::simd::euler_loop::<T, I, J, SYM>(q, out, p) };
+    }
+    euler_serial::<T, I, J, SYM>(q, out, p)
+}
+
+/// The loop of [`euler_loop`]; `inline(always)` so that it takes the features of the
+/// function it is compiled into.
+///
+/// Three passes over blocks of [`EULER_BLOCK`] rotations: the `atan2` arguments of
+/// each rotation ([`euler_args`]), the `atan2`s of the whole block in one loop, and the
+/// angles ([`euler_angles`]). Fused into one loop the formula needs more than the 16
+/// AVX2 registers, and the spills cost a fifth of its time.
+#[inline(always)]
+pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(
+    q: &[Q<T>],
+    out: &mut [V<T>],
+    p: &EulerPlan,
+) -> bool {
+    const B: usize = EULER_BLOCK;
+    let mut locked = false;
+    let mut y = [[0.0f64; B]; 3];
+    let mut x = [[0.0f64; B]; 3];
+    let mut t = [[0.0f64; B]; 3];
+    let mut lock = [(false, false); B];
+    for (o, q) in out.chunks_mut(B).zip(q.chunks(B)) {
+        let n = o.len();
+        for (e, a) in q.iter().enumerate() {
+            let (ys, xs, l) = euler_args::<I, J, SYM>(a.map(T::widen), p);
+            for k in 0..3 {
+                y[k][e] = ys[k];
+                x[k][e] = xs[k];
+            }
+            lock[e] = l;
+        }
+        for k in 0..3 {
+            for e in 0..n {
+                t[k][e] = super::vmath::atan2(y[k][e], x[k][e]);
+            }
+        }
+        for (e, o) in o.iter_mut().enumerate() {
+            let (ang, l) = euler_angles::<I, J, SYM>([t[0][e], t[1][e], t[2][e]], lock[e], p);
+            *o = ang.map(T::narrow);
+            locked |= l;
+        }
+    }
+    locked
+}
+
+/// Rotations per block of [`euler_serial`] (its buffers: 9.25 KiB on the stack).
+const EULER_BLOCK: usize = 128;
+
+/// The `(y, x)` of the three `atan2`s that give the Euler angles of the rotation
+/// `q = [x, y, z, w]` (of any non-zero norm) for the extrinsic axes `I`, `J`,
+/// `3 − I − J` (`SYM`: the first axis repeated), and whether it is exactly at the lock
+/// near 0 and near π. The `atan2`s are the middle angle and the outer angles
+/// `arg (a + ib)(c − id)` and `arg (a + ib)(c + id)`. Exactly at the lock only the sum
+/// (near 0: `2 arg(a + ib)`) or the difference (near π: `2 arg(c + id)`) of the outer
+/// angles is defined, and the second pair is replaced by it. Branch-free; the steps and
+/// bands are those of `euler::angles_from_abcd`.
+#[inline(always)]
+fn euler_args<const I: usize, const J: usize, const SYM: bool>(q: [f64; 4], p: &EulerPlan) -> ([f64; 3], [f64; 3], (bool, bool)) {
+    let k = 3 - I - J;
+    let v = [q[0], q[1], q[2]];
+    let w = q[3];
+    // The sign of the permutation (I, J, k): +1 for cyclic.
+    let sign = if (I + 1) % 3 == J { 1.0 } else { -1.0 };
+    let (a, b, c, d) = if SYM {
+        (w, v[I], v[J], v[k] * sign)
+    } else {
+        (w - v[J], v[I] + v[k] * sign, v[J] + w, v[k] * sign - v[I])
+    };
+    // mid = 2 atan2(√P, √Q) with P = c² + d², Q = a² + b², taken by the double angle
+    // as atan2(2√(PQ), Q − P): one square root where there were two (they held the
+    // divider for most of this pass), and Q − P fused so that it cancels exactly.
+    let (pp, qq) = (c.mul_add(c, d * d), a.mul_add(a, b * b));
+    let (ym, xm) = (2.0 * (pp * qq).sqrt(), a.mul_add(a, b.mul_add(b, -pp)));
+    // mid ≤ exact, and π − mid ≤ exact, read off P and Q (tan(e/2) = e/2 to 1e-15
+    // relative for e ≤ 1e-7) so that the outer angles need not wait for mid.
+    let h2 = 0.25 * p.exact * p.exact;
+    let (at0, at_pi) = (pp <= h2 * qq, qq <= h2 * pp);
+    let (y1, x1) = if at0 {
+        (b, a)
+    } else if at_pi {
+        (d, c)
+    } else {
+        (diff_prod(b, c, a, d), sum_prod(a, c, b, d))
+    };
+    ([ym, y1, sum_prod(a, d, b, c)], [xm, x1, diff_prod(a, c, b, d)], (at0, at_pi))
+}
+
+/// The Euler angles from the `atan2`s `t` and the lock tests of [`euler_args`], and
+/// whether the rotation is at gimbal lock.
+#[inline(always)]
+fn euler_angles<const I: usize, const J: usize, const SYM: bool>(t: [f64; 3], (at0, at_pi): (bool, bool), p: &EulerPlan) -> ([f64; 3], bool) {
+    use core::f64::consts::PI;
+    let sign = if (I + 1) % 3 == J { 1.0 } else { -1.0 };
+    let mid = t[0];
+    let total = 2.0 * t[1];
+    let total = if total > PI {
+        total - 2.0 * PI
+    } else if total < -PI {
+        total + 2.0 * PI
+    } else {
+        total
+    };
+    let (first, last) = match (at0 || at_pi, p.extrinsic) {
+        (false, _) => (t[1], t[2]),
+        (true, true) => (if at0 { total } else { -total }, 0.0),
+        (true, false) => (0.0, total),
+    };
+    let last = if SYM { last } else { last * sign };
+    let locked = mid <= p.tol || (mid - PI).abs() <= p.tol;
+    let m = if SYM { mid } else { mid - core::f64::consts::FRAC_PI_2 };
+    (if p.extrinsic { [first, m, last] } else { [last, m, first] }, locked)
 }
 
 /// From Davenport angles about `axes` (unit, consecutive orthogonal), broadcasting length 1.

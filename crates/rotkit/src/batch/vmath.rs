@@ -1,0 +1,155 @@
+//! Branch-free f64 `atan2` to within 0.7 ulp, for loops the compiler vectorizes.
+//!
+//! glibc's `atan2` is correctly rounded and costs 29 ns a call on this machine; three of
+//! them per rotation held `as_euler` at 2.3× scipy's speed. This one has no branch,
+//! table or call, so a loop of it compiles to AVX2 code four lanes wide (6.5 ns an
+//! element here), and its error stays near glibc's.
+//!
+//! The method is the classical one (Cody & Waite's argument reduction, as in fdlibm;
+//! Muller, *Elementary Functions*, ch. 11), with the reduction's rounding errors carried
+//! in a second double:
+//!
+//! 1. `r = min(|y|, |x|) / max(|y|, |x|)` in [0, 1], never formed: `r < tan(π/8)`
+//!    picks `t = r`, otherwise `t = (r − 1)/(r + 1)`, written over the inputs as
+//!    `(n − d)/(d + n)`. Both roundings of that are recovered exactly (Fast2Sum), and
+//!    the quotient's by an FMA remainder: `t + t_lo` to about 2⁻¹⁰⁴, |t| ≤ tan(π/8).
+//! 2. `atan t = t + t³ P(t²)`, `P` of degree 11 fitted with `mpmath.chebyfit`
+//!    (`benchmarks/fit_atan.py` prints it); its error is below 0.03 ulp of the result.
+//! 3. `atan2 = K ± (atan c + atan t)` with `K` ∈ {0, π/2, π} and `c` ∈ {0, 1}, `atan c`
+//!    and `K` held as two doubles each, split so that their high parts add exactly,
+//!    and one TwoSum: only the last addition rounds.
+//!
+//! What remains is the rounding of the tail `t³ P(t²)`, up to 6 % of the result, about
+//! 0.15 ulp at worst. `tests/test_vmath.py` measures the whole against mpmath: at most
+//! 0.69 ulp, 99.6 % of results correctly rounded. (Four centres 0, 1/4, 1/2, 1 cut the
+//! tail to 1 % and the error to 0.505 ulp, at 10 % more time: the Euler angles, the
+//! user of this, are within 1.3 eps either way, against scipy's 2.5.)
+//!
+//! Domain: `max(|x|, |y|)` zero or in [2⁻¹⁰²², 1e300], where `1/d` cannot overflow
+//! (below it the result is NaN). The Euler kernels meet it: their arguments are
+//! quaternion components and products of two, at least 1e-17 away from the lock, and
+//! a pair they may pass below it at the lock is discarded. Signed zeros follow C's
+//! `atan2`:
+//! `atan2(±0, −0) = ±π`, `atan2(±0, +0) = ±0`.
+//!
+//! Every `mul_add` here must be a fused multiply-add: callers compile it with the
+//! `fma` target feature (in `batch::simd`). Without that feature it is still exact, via
+//! libm's `fma`, but slow.
+
+/// `P(u)`, `(atan √u − √u) / u^{3/2}` on [0, tan²(π/8)], ascending powers of `u`.
+const P: [f64; 12] = [
+    -0.3333333333333333,
+    0.19999999999999804,
+    -0.14285714285659828,
+    0.11111111105155447,
+    -0.09090908753500877,
+    0.07692296375032143,
+    -0.06666424885738255,
+    0.05878928997834775,
+    -0.05230454270650244,
+    0.04551593220626549,
+    -0.034570561981427744,
+    0.016285756855221028,
+];
+
+/// tan(π/8) rounded down: the breakpoint of the reduction.
+const TAN_PI_8: f64 = 0.41421356237309503;
+
+/// π/4, π/2 and π as a multiple of 2⁻⁴⁰ and the remainder (from mpmath,
+/// `benchmarks/fit_atan.py`): any `K ± atan c` of the high parts is then exact (a
+/// multiple of 2⁻⁴⁰ below 4 fits in 42 bits), so only one TwoSum is needed.
+const FRAC_PI_4: (f64, f64) = (0.7853981633970761, 3.7217737402433116e-13);
+const FRAC_PI_2: (f64, f64) = (1.5707963267950618, -1.6513995372426591e-13);
+const PI: (f64, f64) = (3.1415926535901235, -3.3027990744853183e-13);
+const SIGN: u64 = 1 << 63;
+
+/// `(s, e)` with `s = fl(a + b)` and `s + e = a + b` exactly (Knuth's TwoSum).
+#[inline(always)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `atan2(y, x)` in [−π, π], within 0.7 ulp, for `max(|x|, |y|)` zero or in
+/// [2⁻¹⁰²², 1e300]. See the module notes.
+#[inline(always)]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let n = if swap { ax } else { ay };
+    let d = if swap { ay } else { ax };
+    // c = 0: t = n/d; c = 1 (r = n/d > tan(π/8)): t = (n − d)/(d + n). Either way
+    // |t| ≤ tan(π/8), and both roundings are recovered exactly (Fast2Sum: d ≥ n).
+    // (Strict, so that n = d = 0 takes c = 0.)
+    let high = n > TAN_PI_8 * d;
+    let (bd, bn) = if high { (d, n) } else { (0.0, 0.0) };
+    let num = n - bd;
+    let num_lo = n - (num + bd);
+    let den = d + bn;
+    let den_lo = bn - (den - d);
+    let den = den.max(f64::MIN_POSITIVE); // n = d = 0: t = 0 (d is normal otherwise)
+    let inv = 1.0 / den;
+    let t = num * inv;
+    let t_lo = ((-t).mul_add(den, num) + num_lo - t * den_lo) * inv;
+    // atan t = t + t³ P(t²); atan(t + t_lo) adds t_lo (1 − t²).
+    let u = t * t;
+    // Estrin's scheme: four FMAs deep where Horner's is eleven (the loop is bound by
+    // latency).
+    let (u2, u4) = (u * u, (u * u) * (u * u));
+    let e = |k: usize| P[k + 1].mul_add(u, P[k]);
+    let p0 = e(2).mul_add(u2, e(0));
+    let p1 = e(6).mul_add(u2, e(4));
+    let p2 = e(10).mul_add(u2, e(8));
+    let p = p2.mul_add(u4 * u4, p1.mul_add(u4, p0));
+    let tail = (t * u).mul_add(p, (-t_lo).mul_add(u, t_lo));
+    let (c_hi, c_lo) = if high { FRAC_PI_4 } else { (0.0, 0.0) };
+    // |atan2| = K + s (atan c + atan t): K, s by octant.
+    let neg_x = x.is_sign_negative();
+    let (k_hi, k_lo) = if swap {
+        FRAC_PI_2
+    } else if neg_x {
+        PI
+    } else {
+        (0.0, 0.0)
+    };
+    // s = −1 as a sign flip (an xor, where a product by −1 would lengthen the chain).
+    let flip = if swap != neg_x { SIGN } else { 0 };
+    let neg = |v: f64| f64::from_bits(v.to_bits() ^ flip);
+    let h1 = k_hi + neg(c_hi); // exact, by the split of the constants
+    let (h, e) = two_sum(h1, neg(t));
+    let lo = e + (k_lo + neg(c_lo + tail));
+    f64::from_bits((h + lo).to_bits() | (y.to_bits() & SIGN))
+}
+
+/// `out[i] = atan2(y[i], x[i])` by [`atan2`], with the AVX2 + FMA build where the CPU
+/// has it: for measuring its error (`tests/test_vmath.py`) and its speed.
+///
+/// # Errors
+/// The first `i` outside [`atan2`]'s domain, before anything is written.
+pub fn atan2_slice(y: &[f64], x: &[f64], out: &mut [f64]) -> core::result::Result<(), (usize, crate::Error)> {
+    assert!(y.len() == out.len() && x.len() == out.len(), "atan2_slice: lengths differ");
+    let outside = |(y, x): (&f64, &f64)| {
+        let m = y.abs().max(x.abs());
+        !(m == 0.0 || (f64::MIN_POSITIVE..=1e300).contains(&m))
+    };
+    if let Some(i) = y.iter().zip(x).position(outside) {
+        return Err((i, crate::Error::Invalid("y, x must have max(|y|, |x|) zero or in [2^-1022, 1e300]".into())));
+    }
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        unsafe { super::simd::atan2_loop(y, x, out) };
+        return Ok(());
+    }
+    atan2_serial(y, x, out);
+    Ok(())
+}
+
+/// The loop of [`atan2_slice`], inlined into the build it runs in.
+#[inline(always)]
+pub(super) fn atan2_serial(y: &[f64], x: &[f64], out: &mut [f64]) {
+    for ((o, y), x) in out.iter_mut().zip(y).zip(x) {
+        *o = atan2(*y, *x);
+    }
+}

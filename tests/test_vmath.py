@@ -1,0 +1,90 @@
+"""The kernels' own atan2 (rotkit::batch::vmath, behind as_euler) against mpmath.
+
+The Euler kernels call it instead of libm's: it must stay within 0.7 ulp (the bound
+its module notes derive: 0.5 for the last rounding, up to 0.15 for the tail t³P(t²),
+0.03 for the fit) and be correctly rounded nearly everywhere, in every octant, at the
+breakpoint of its reduction, and at the special values C's atan2 defines.
+"""
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from rotkit import _rotkit as _rk
+
+mpmath.mp.dps = 40
+N = 4000
+
+
+def fast(y, x):
+    return _rk._atan2(np.stack([np.asarray(y, float), np.asarray(x, float)], 1)).ravel()
+
+
+def ulp_errors(y, x):
+    got = fast(y, x)
+    err = np.empty(len(got))
+    for k, (yk, xk) in enumerate(zip(y, x)):
+        exact = mpmath.atan2(mpmath.mpf(float(yk)), mpmath.mpf(float(xk)))
+        err[k] = float(abs(mpmath.mpf(float(got[k])) - exact) / np.spacing(abs(float(exact))))
+    return err
+
+
+def _sets():
+    g = np.random.default_rng(20261213)
+    s = lambda: np.where(g.random(N) < 0.5, -1.0, 1.0)  # noqa: E731
+    x = g.uniform(0.05, 1, N)
+    t8 = math.tan(math.pi / 8)
+    return {
+        "uniform": (g.uniform(-1, 1, N), g.uniform(-1, 1, N)),
+        "near the breakpoint tan(pi/8)": (s() * x * t8 * (1 + g.uniform(-1e-6, 1e-6, N)), s() * x),
+        "near the breakpoint, swapped": (s() * x, s() * x * t8 * (1 + g.uniform(-1e-6, 1e-6, N))),
+        "near the diagonals": (s() * x * (1 + g.uniform(-1e-9, 1e-9, N)), s() * x),
+        "near the axes": (s() * x * 10.0 ** g.uniform(-17, -3, N), s() * x),
+        "magnitudes 1e-30 to 1e30": (s() * 10.0 ** g.uniform(-30, 30, N), s() * 10.0 ** g.uniform(-30, 30, N)),
+    }
+
+
+SETS = _sets()
+
+
+@pytest.mark.parametrize("name", list(SETS))
+def test_within_0_7_ulp_and_nearly_always_correctly_rounded(name):
+    y, x = SETS[name]
+    err = ulp_errors(y, x)
+    assert err.max() <= 0.7, f"{name}: {err.max():.4f} ulp at y={y[err.argmax()]!r}, x={x[err.argmax()]!r}"
+    assert np.mean(err > 0.5) <= 0.05, f"{name}: {np.mean(err > 0.5):.2%} not correctly rounded"
+
+
+def test_agrees_with_libm_in_every_octant():
+    # Angles all around the circle, including the octant boundaries.
+    th = np.linspace(-math.pi, math.pi, 4097)
+    y, x = np.sin(th), np.cos(th)
+    got = fast(y, x)
+    want = np.arctan2(y, x)
+    assert np.all(np.abs(got - want) <= np.spacing(np.abs(want)) + 1e-300)
+
+
+def test_special_values_follow_c():
+    pi = math.pi
+    cases = [
+        (0.0, 0.0, 0.0), (-0.0, 0.0, -0.0), (0.0, -0.0, pi), (-0.0, -0.0, -pi),
+        (0.0, 1.0, 0.0), (-0.0, 1.0, -0.0), (0.0, -1.0, pi), (-0.0, -1.0, -pi),
+        (1.0, 0.0, pi / 2), (-1.0, 0.0, -pi / 2), (1.0, -0.0, pi / 2), (-1.0, -0.0, -pi / 2),
+        (1.0, 1.0, pi / 4), (-1.0, -1.0, -3 * pi / 4), (1.0, -1.0, 3 * pi / 4),
+        (1e300, 1e-300, pi / 2), (1e-300, -1e300, pi), (5e-324, 1.0, 5e-324),
+    ]
+    y, x, want = (np.array(c) for c in zip(*cases))
+    got = fast(y, x)
+    for yk, xk, g, w in zip(y, x, got, want):
+        assert g == w and math.copysign(1, g) == math.copysign(1, w), f"atan2({yk!r}, {xk!r}) = {g!r}, want {w!r}"
+
+
+def test_outside_the_domain_is_an_error_not_nan():
+    # 1/d overflows for a subnormal d: the function's domain ends at 2^-1022.
+    with pytest.raises(ValueError, match=r"yx\[1\].*2\^-1022"):
+        fast([1.0, 1e-310], [1.0, 2e-310])
+    with pytest.raises(ValueError, match=r"yx\[0\]"):
+        fast([math.inf], [1.0])
+    # The smallest normal magnitudes are inside it.
+    assert fast([2.3e-308, -3e-308], [-2.3e-308, 1e-320]).tolist() == [math.atan2(2.3e-308, -2.3e-308), math.atan2(-3e-308, 1e-320)]
