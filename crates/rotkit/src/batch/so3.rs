@@ -387,8 +387,10 @@ pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, 
     locked
 }
 
-/// Rotations per block of [`euler_serial`] (its buffers: 9.25 KiB on the stack).
-const EULER_BLOCK: usize = 128;
+/// Rotations per block of [`euler_serial`]. Its buffers (4.6 KiB on the stack) are
+/// zeroed on every call: at 128 that cost a single `as_euler` 0.1 µs, and 64 is as
+/// fast as 128 at N = 10⁶.
+const EULER_BLOCK: usize = 64;
 
 /// The `(y, x)` of the three `atan2`s that give the Euler angles of the rotation
 /// `q = [x, y, z, w]` (of any non-zero norm) for the extrinsic axes `I`, `J`,
