@@ -309,3 +309,110 @@ def test_single_quaternion_results_built_by_the_extension_are_whole_quaternions(
         assert gc.is_tracked(got), name
         np.testing.assert_array_equal(got.wxyz, want, err_msg=name)
         np.testing.assert_array_equal(pickle.loads(pickle.dumps(got)).wxyz, got.wxyz, err_msg=name)
+
+
+def _py_constructors():
+    from rotkit import rotation
+
+    return {
+        "from_quat": rotation._py_from_quat,
+        "from_rotvec": rotation._py_from_rotvec,
+        "from_matrix": rotation._py_from_matrix,
+        "from_euler": rotation._py_from_euler,
+    }
+
+
+def _constructor_calls():
+    """(name, args, kwargs): the compiled fast path's own cases and every kind of call
+    it hands on to the Python implementation."""
+    g = np.random.default_rng(12)
+    q = unit_quats(5, 13)
+    v = g.uniform(-3, 3, (5, 3))
+    m = S.from_quat(q).as_matrix()
+    e = g.uniform(-1, 1, (5, 3))
+    calls = []
+    for dt in (np.float64, np.float32):
+        calls += [
+            ("from_quat", (q[0].astype(dt),), {}),
+            ("from_quat", (q.astype(dt),), {}),
+            ("from_quat", (q[0].astype(dt),), {"scalar_first": True}),
+            ("from_quat", (q[:, ::-1].astype(dt),), {"scalar_first": False}),  # strided
+            ("from_rotvec", (v[0].astype(dt),), {}),
+            ("from_rotvec", (v.astype(dt),), {"degrees": False}),
+            ("from_matrix", (m[0].astype(dt),), {}),
+            ("from_matrix", (np.asfortranarray(m[1]).astype(dt),), {"assume_valid": True}),
+            ("from_matrix", (m[0].T.astype(dt).T,), {}),  # Fortran-ordered
+            ("from_matrix", (m.astype(dt),), {}),
+            ("from_euler", ("ZYX", e[0].astype(dt)), {}),
+            ("from_euler", ("xyz", e.astype(dt)), {"degrees": False}),
+            ("from_euler", ("z", e[:, :1].astype(dt)), {}),
+        ]
+    # Handed on: lists, scalars, ints, other options, N-D, subclasses.
+    calls += [
+        ("from_quat", (list(q[0]),), {}),
+        ("from_quat", (q[None],), {}),
+        ("from_quat", (np.array([1, 0, 0, 0]),), {}),
+        ("from_quat", (q[0],), {"scalar_first": 1}),
+        ("from_quat", (), {"quat": q[0]}),
+        ("from_rotvec", (v[0],), {"degrees": True}),
+        ("from_rotvec", (v[0], True), {}),
+        ("from_rotvec", (list(v[0]),), {}),
+        ("from_matrix", (m[:2][None],), {}),
+        ("from_matrix", (m[0].tolist(),), {}),
+        ("from_euler", ("ZYX", list(e[0])), {}),
+        ("from_euler", ("ZYX", e[0]), {"degrees": True}),
+        ("from_euler", ("z", 0.3), {}),
+        ("from_euler", ("ZYX", e[None]), {}),
+        ("from_euler", (), {"seq": "ZYX", "angles": e[0]}),
+    ]
+    return calls
+
+
+@pytest.mark.parametrize("name,args,kwargs", _constructor_calls())
+def test_compiled_constructors_give_the_python_result_bit_for_bit(name, args, kwargs):
+    got = getattr(rk.Rotation, name)(*args, **kwargs)
+    want = _py_constructors()[name](*args, **kwargs)
+    assert type(got) is rk.Rotation
+    assert got.as_quat().dtype == want.as_quat().dtype and got.single == want.single
+    np.testing.assert_array_equal(got.as_quat(), want.as_quat())
+
+
+BAD_CALLS = [
+    ("from_quat", (np.zeros(4),), {}),
+    ("from_quat", (np.array([np.nan, 0, 0, 1.0]),), {}),
+    ("from_quat", (np.zeros(3),), {}),
+    ("from_quat", (np.zeros(4, dtype=complex),), {}),
+    ("from_quat", (np.ones(4),), {"bogus": True}),
+    ("from_rotvec", (np.array([np.inf, 0, 0]),), {}),
+    ("from_rotvec", (np.zeros(4),), {}),
+    ("from_matrix", (np.diag([1.0, 1.0, -1.0]),), {}),
+    ("from_matrix", (np.full((3, 3), np.nan, dtype=np.float32),), {}),
+    ("from_matrix", (np.eye(4),), {}),
+    ("from_euler", ("ZYQ", np.zeros(3)), {}),
+    ("from_euler", ("ZYX", np.zeros(2)), {}),
+    ("from_euler", ("ZYX", np.array([0.0, np.nan, 0.0])), {}),
+    ("from_euler", (3, np.zeros(3)), {}),
+]
+
+
+@pytest.mark.parametrize("name,args,kwargs", BAD_CALLS)
+def test_compiled_constructors_raise_what_the_python_ones_raise(name, args, kwargs):
+    with pytest.raises(Exception) as fast:
+        getattr(rk.Rotation, name)(*args, **kwargs)
+    with pytest.raises(Exception) as slow:
+        _py_constructors()[name](*args, **kwargs)
+    assert type(fast.value) is type(slow.value) and str(fast.value) == str(slow.value)
+
+
+def test_compiled_constructors_keep_their_documented_signatures():
+    import inspect
+
+    for name, params in {
+        "from_quat": ["quat", "scalar_first"],
+        "from_rotvec": ["rotvec", "degrees"],
+        "from_matrix": ["matrix", "assume_valid"],
+        "from_euler": ["seq", "angles", "degrees"],
+    }.items():
+        fn = getattr(rk.Rotation, name)
+        assert list(inspect.signature(fn).parameters) == params, name
+        assert fn.__doc__ and len(fn.__doc__) > 40, name

@@ -566,6 +566,19 @@ class Rotation:
         return ScipyRotation.from_quat(self._quat)
 
 
+# The single-call entry points: compiled versions of four constructors that take a
+# NumPy float array of one or n rows with no options straight to the kernel, and hand
+# every other call to the Python implementation above, unchanged (rotkit._rotkit's
+# `fast` module: the Python frame and checks were half of a single from_quat).
+_py_from_quat, _py_from_rotvec = Rotation.from_quat, Rotation.from_rotvec
+_py_from_matrix, _py_from_euler = Rotation.from_matrix, Rotation.from_euler
+_rk._register_fast(Rotation, np.ndarray, _py_from_quat, _py_from_rotvec, _py_from_matrix, _py_from_euler)
+Rotation.from_quat = staticmethod(_rk._from_quat)
+Rotation.from_rotvec = staticmethod(_rk._from_rotvec)
+Rotation.from_matrix = staticmethod(_rk._from_matrix)
+Rotation.from_euler = staticmethod(_rk._from_euler)
+
+
 def _order(order) -> bool:
     """True for intrinsic."""
     if order in ("e", "extrinsic"):

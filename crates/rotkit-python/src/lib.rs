@@ -9,6 +9,7 @@
 //! float64, and flattened to two dimensions `(n, k)`; the façade restores shapes.
 
 mod errors;
+mod fast;
 mod marshal;
 mod quat;
 mod so2;
@@ -76,5 +77,6 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     so2::register(m)?;
     so3::register(m)?;
     interp::register(m)?;
+    fast::register(m)?;
     Ok(())
 }

@@ -19,17 +19,17 @@ fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bo
 }
 fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     // scipy's wording, which its own tests match on, in front of the core's message.
-    try_unary::<T, 9, 4>(py, "matrix", a, |m, o| {
-        k::from_matrix(m, o).map_err(|(i, e)| match e {
-            rotkit::Error::NotProperRotation { .. } => (
-                i,
-                rotkit::Error::Invalid(format!(
-                    "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}: {e}"
-                )),
-            ),
-            e => (i, e),
-        })
-    })
+    try_unary::<T, 9, 4>(py, "matrix", a, |m, o| k::from_matrix(m, o).map_err(matrix_error))
+}
+/// scipy's wording for a reflection or singular matrix, in front of the core's message.
+pub(crate) fn matrix_error((i, e): (usize, rotkit::Error)) -> (usize, rotkit::Error) {
+    match e {
+        rotkit::Error::NotProperRotation { .. } => (
+            i,
+            rotkit::Error::Invalid(format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}: {e}")),
+        ),
+        e => (i, e),
+    }
 }
 fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
@@ -59,7 +59,7 @@ macro_rules! rotation_fn {
     ($name:ident, $imp:ident, ($($arg:ident),*)) => {
         #[pyfunction]
         #[pyo3(signature = ($($arg),*, cls=None))]
-        fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+        pub(crate) fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
             let first = [$($arg),*][0];
             let r = if is_f32(first) { $imp::<f32>(py, $($arg),*)?.into_any() } else { $imp::<f64>(py, $($arg),*)?.into_any() };
             rotation(cls, r)
@@ -87,7 +87,7 @@ macro_rules! dispatch {
 /// Normalizes `(n, 4)` quaternions into rotations stored `[x, y, z, w]`.
 #[pyfunction]
 #[pyo3(signature = (q, scalar_first, cls=None))]
-fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyAny>> {
         try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
     }
@@ -181,7 +181,7 @@ fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
 /// From `(n, len(seq))` Euler angles in radians.
 #[pyfunction]
 #[pyo3(signature = (seq, angles, cls=None))]
-fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let f = |i: &[T], o: &mut [[T; 4]]| k::from_euler(&s, i, o);
         match s.len() {
