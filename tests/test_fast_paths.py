@@ -416,3 +416,27 @@ def test_compiled_constructors_keep_their_documented_signatures():
         fn = getattr(rk.Rotation, name)
         assert list(inspect.signature(fn).parameters) == params, name
         assert fn.__doc__ and len(fn.__doc__) > 40, name
+
+
+def test_single_products_checked_in_the_extension_fall_back_for_everything_else():
+    """Rotation.__mul__ and Quaternion.__mul__ first ask _rk for the single-operand
+    product (exact class, one row each, same dtype); every other operand pair must
+    still take the general path and give what it gave."""
+    q = unit_quats(3, 21)
+    a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
+    ab = rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:2])
+    np.testing.assert_array_equal((a * b).as_quat(), ab.as_quat()[0])
+    assert _rk._compose1(a, rk.Rotation.from_quat(q[:2]), rk.Rotation) is None
+    assert _rk._compose1(a, rk.Rotation.from_quat(q[1].astype(np.float32)), rk.Rotation) is None
+    assert _rk._compose1(a, 3.0, rk.Rotation) is None
+    # Mixed dtypes, batches and foreign operands through the general path.
+    assert (a * rk.Rotation.from_quat(q[1].astype(np.float32))).as_quat().dtype == np.float64
+    assert (a * rk.Rotation.from_quat(q[1:])).as_quat().shape == (2, 4)
+    with pytest.raises(TypeError):
+        a * 3.0
+    P, Q = rk.Quaternion(1.0, 2.0, 3.0, 4.0), rk.Quaternion(-0.5, 0.25, 2.0, 1.0)
+    w = np.array([1 * -0.5 - 2 * 0.25 - 3 * 2 - 4 * 1, 1 * 0.25 + 2 * -0.5 + 3 * 1 - 4 * 2,
+                  1 * 2 - 2 * 1 + 3 * -0.5 + 4 * 0.25, 1 * 1 + 2 * 2 - 3 * 0.25 + 4 * -0.5])
+    np.testing.assert_array_equal((P * Q).wxyz, w)
+    assert _rk._qmul1(P, 2.0, rk.Quaternion) is None
+    np.testing.assert_array_equal((P * 2.0).wxyz, 2 * P.wxyz)

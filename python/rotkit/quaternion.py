@@ -17,6 +17,7 @@ __all__ = ["Quaternion"]
 
 
 _new = object.__new__
+_qmul1 = _rk._qmul1
 
 
 def _wrap(arr: np.ndarray) -> "Quaternion":
@@ -173,15 +174,16 @@ class Quaternion:
 
     # ------------------------------------------------------------------ operators
     def __mul__(self, other):
+        # One quaternion each: one call, which checks that case and builds the result
+        # (None otherwise).
+        r = _qmul1(self, other, Quaternion)
+        if r is not None:
+            return r
         if type(other) is Quaternion:
             a, b = self._q, other._q
-            # Fast paths: equal shapes and dtypes need no broadcasting or casting, and
+            # Fast path: equal shapes and dtypes need no broadcasting or casting, and
             # _rk takes (..., 4) arrays as they are (copying only strided ones).
-            # One quaternion each: _rk returns shape (4,) for (4,) inputs.
             if a.dtype is b.dtype:
-                if a.ndim == 1 and b.ndim == 1:
-                    # _rk builds the result, too (cheaper than from here).
-                    return _rk.quat_mul(a, b, Quaternion)
                 if a.shape == b.shape:
                     return _wrap(_rk.quat_mul(a, b).reshape(a.shape))
         if isinstance(other, Quaternion):

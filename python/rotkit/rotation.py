@@ -22,6 +22,7 @@ __all__ = ["Rotation"]
 # A module-level name: looking up `object` and then its attribute costs a tenth of a
 # single-rotation call.
 _new = object.__new__
+_compose1 = _rk._compose1
 
 
 def _wrap(quat: np.ndarray) -> "Rotation":
@@ -361,13 +362,14 @@ class Rotation:
 
     def __mul__(self, other) -> "Rotation":
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
+        # One rotation each, the common case in control loops: one call, which checks
+        # that case and builds the result (None otherwise).
+        r = _compose1(self, other, Rotation)
+        if r is not None:
+            return r
         if not isinstance(other, Rotation):
             return NotImplemented
         a, b = self._quat, other._quat
-        if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
-            # One rotation each: the common case in control loops, kept to one call
-            # (which also builds the result).
-            return _rk.so3_compose(a, b, Rotation)
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
         sa, sb = a.shape[:-1], b.shape[:-1]

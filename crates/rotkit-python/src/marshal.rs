@@ -287,6 +287,25 @@ fn instance<'py>(cls: &Bound<'py, pyo3::types::PyType>, slot: &Bound<'py, pyo3::
     Ok(obj)
 }
 
+/// The value of the `__slots__` entry `slot` of `obj`, an instance of exactly `cls`
+/// (checked), read at its probed offset; `None` when the slot is empty or the offset
+/// is not known for `cls`.
+pub fn slot_value<'py>(
+    cls: &Bound<'py, pyo3::types::PyType>,
+    slot: &Bound<'py, pyo3::types::PyString>,
+    obj: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    if !obj.get_type().is(cls) {
+        return Ok(None);
+    }
+    let Some(off) = slot_offset(cls, slot)? else { return Ok(None) };
+    // SAFETY: `obj` is an instance of `cls`, whose `slot` lives at `off`; the pointer is
+    // null or a reference the instance holds, borrowed here while `obj` is alive.
+    let p = unsafe { *obj.as_ptr().cast::<u8>().add(off).cast::<*mut pyo3::ffi::PyObject>() };
+    // SAFETY: a non-null slot value is a live object.
+    Ok((!p.is_null()).then(|| unsafe { Bound::from_borrowed_ptr(obj.py(), p) }))
+}
+
 /// A new, empty instance of `cls`, as `object.__new__(cls)`.
 fn alloc<'py>(cls: &Bound<'py, pyo3::types::PyType>) -> PyResult<Bound<'py, PyAny>> {
     // SAFETY: `cls` is a live type object; a null return carries the Python error.
@@ -299,7 +318,7 @@ fn alloc<'py>(cls: &Bound<'py, pyo3::types::PyType>) -> PyResult<Bound<'py, PyAn
 /// the one probed first (the stores then go through `setattr`). Storing there directly
 /// saves the descriptor lookup, a third of building an instance (0.09 µs here). (The
 /// limited API hides the descriptor's own offset field.)
-fn slot_offset(cls: &Bound<'_, pyo3::types::PyType>, slot: &Bound<'_, pyo3::types::PyString>) -> PyResult<Option<usize>> {
+pub(crate) fn slot_offset(cls: &Bound<'_, pyo3::types::PyType>, slot: &Bound<'_, pyo3::types::PyString>) -> PyResult<Option<usize>> {
     use pyo3::sync::PyOnceLock;
     type Found = (usize, Option<usize>); // (type object address, offset)
     static ROTATION: PyOnceLock<Found> = PyOnceLock::new();

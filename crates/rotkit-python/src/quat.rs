@@ -53,7 +53,7 @@ macro_rules! quaternion_fn {
     ($name:ident, $imp:ident, ($($arg:ident),*)) => {
         #[pyfunction]
         #[pyo3(signature = ($($arg),*, cls=None))]
-        fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, pyo3::types::PyType>>) -> PyResult<Bound<'py, PyAny>> {
+        pub(crate) fn $name<'py>(py: Python<'py>, $($arg: &Bound<'py, PyAny>),*, cls: Option<&Bound<'py, pyo3::types::PyType>>) -> PyResult<Bound<'py, PyAny>> {
             let first = [$($arg),*][0];
             let r = if is_f32(first) { $imp::<f32>(py, $($arg),*)?.into_any() } else { $imp::<f64>(py, $($arg),*)?.into_any() };
             crate::marshal::quaternion(cls, r)
