@@ -357,29 +357,35 @@ pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, 
     out: &mut [V<T>],
     p: &EulerPlan,
 ) -> bool {
+    use core::mem::MaybeUninit;
     const B: usize = EULER_BLOCK;
     let mut locked = false;
-    let mut y = [[0.0f64; B]; 3];
-    let mut x = [[0.0f64; B]; 3];
-    let mut t = [[0.0f64; B]; 3];
-    let mut lock = [(false, false); B];
+    // Left uninitialized (zeroing them cost a single call 0.1 µs): in each block, the
+    // first pass writes entries 0..n of `y`, `x` and `lock`, the second reads those and
+    // writes the same of `t`, and the third reads only those.
+    let mut y = [[MaybeUninit::<f64>::uninit(); B]; 3];
+    let mut x = [[MaybeUninit::<f64>::uninit(); B]; 3];
+    let mut t = [[MaybeUninit::<f64>::uninit(); B]; 3];
+    let mut lock = [MaybeUninit::<(bool, bool)>::uninit(); B];
     for (o, q) in out.chunks_mut(B).zip(q.chunks(B)) {
         let n = o.len();
         for (e, a) in q.iter().enumerate() {
             let (ys, xs, l) = euler_args::<I, J, SYM>(a.map(T::widen), p);
             for k in 0..3 {
-                y[k][e] = ys[k];
-                x[k][e] = xs[k];
+                y[k][e].write(ys[k]);
+                x[k][e].write(xs[k]);
             }
-            lock[e] = l;
+            lock[e].write(l);
         }
         for k in 0..3 {
             for e in 0..n {
-                t[k][e] = super::vmath::atan2(y[k][e], x[k][e]);
+                // SAFETY: entry e < n was written by the first pass.
+                t[k][e].write(super::vmath::atan2(unsafe { y[k][e].assume_init() }, unsafe { x[k][e].assume_init() }));
             }
         }
         for (e, o) in o.iter_mut().enumerate() {
-            let (ang, l) = euler_angles::<I, J, SYM>([t[0][e], t[1][e], t[2][e]], lock[e], p);
+            // SAFETY: entry e < n was written by the first two passes.
+            let (ang, l) = unsafe { euler_angles::<I, J, SYM>([t[0][e].assume_init(), t[1][e].assume_init(), t[2][e].assume_init()], lock[e].assume_init(), p) };
             *o = ang.map(T::narrow);
             locked |= l;
         }
@@ -387,9 +393,8 @@ pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, 
     locked
 }
 
-/// Rotations per block of [`euler_serial`]. Its buffers (4.6 KiB on the stack) are
-/// zeroed on every call: at 128 that cost a single `as_euler` 0.1 µs, and 64 is as
-/// fast as 128 at N = 10⁶.
+/// Rotations per block of [`euler_serial`] (its buffers: 4.6 KiB on the stack); as fast
+/// as 128 at N = 10⁶.
 const EULER_BLOCK: usize = 64;
 
 /// The `(y, x)` of the three `atan2`s that give the Euler angles of the rotation
