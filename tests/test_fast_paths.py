@@ -440,3 +440,19 @@ def test_single_products_checked_in_the_extension_fall_back_for_everything_else(
     np.testing.assert_array_equal((P * Q).wxyz, w)
     assert _rk._qmul1(P, 2.0, rk.Quaternion) is None
     np.testing.assert_array_equal((P * 2.0).wxyz, 2 * P.wxyz)
+
+
+@pytest.mark.parametrize("dt", [np.float64, np.float32])
+def test_single_as_matrix_built_by_the_extension_is_the_batch_result(dt):
+    q = unit_quats(4, 31, dt)
+    for i in range(4):
+        one, batch = rk.Rotation.from_quat(q[i]).as_matrix(), rk.Rotation.from_quat(q[i : i + 1]).as_matrix()
+        assert one.shape == (3, 3) and one.dtype == dt and one.flags.c_contiguous and one.flags.writeable
+        np.testing.assert_array_equal(one, batch[0])
+    # A fresh array each time: writing one does not change the rotation or the next.
+    r = rk.Rotation.from_quat(q[0])
+    m = r.as_matrix()
+    m[:] = 0
+    np.testing.assert_array_equal(r.as_matrix(), rk.Rotation.from_quat(q[:1]).as_matrix()[0])
+    with pytest.raises(TypeError):
+        _rk._matrix1(np.zeros(3))

@@ -23,6 +23,7 @@ __all__ = ["Rotation"]
 # single-rotation call.
 _new = object.__new__
 _compose1 = _rk._compose1
+_matrix1 = _rk._matrix1
 
 
 def _wrap(quat: np.ndarray) -> "Rotation":
@@ -279,6 +280,8 @@ class Rotation:
         C-contiguous), which avoids allocating for large batches."""
         q = self._quat
         if out is None:
+            if q.ndim == 1:
+                return _matrix1(q)
             return _rk.so3_to_matrix(q).reshape(q.shape[:-1] + (3, 3))
         _check_out(out, q.shape[:-1] + (3, 3), q.dtype)
         _rk.so3_to_matrix(flat(q, 4), out.reshape(-1, 9))

@@ -207,7 +207,35 @@ fn _qmul1<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, cl
     }
 }
 
+/// The `(3, 3)` matrix of one stored rotation `q` (`(4,)`, float32 or float64): the
+/// single case of `Rotation.as_matrix`, without the NumPy reshape of `(9,)` (a sixth
+/// of the call).
+#[pyfunction]
+fn _matrix1<'py>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: crate::marshal::Float>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let a = q.cast::<numpy::PyArray1<T>>()?;
+        // SAFETY: read with the GIL held and copied at once; no kernel writes a
+        // Rotation's own array with the GIL released (as `marshal::In::rows`).
+        let v = unsafe { a.as_array() };
+        if v.len() != 4 {
+            return Err(crate::errors::bad_array("quat", &format!("a (4,) array, got shape {:?}", v.shape())));
+        }
+        let mut m = [[T::zero(); 9]];
+        rotkit::batch::so3::to_matrix(&[[v[0], v[1], v[2], v[3]]], &mut m);
+        // SAFETY: a fresh C-contiguous (3, 3) array, filled entirely before it is exposed.
+        let out = unsafe { PyArray2::<T>::new(py, [3, 3], false) };
+        unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous").copy_from_slice(&m[0]);
+        Ok(out.into_any())
+    }
+    if is_f32(q) {
+        imp::<f32>(py, q)
+    } else {
+        imp::<f64>(py, q)
+    }
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_matrix1, m)?)?;
     m.add_function(wrap_pyfunction!(_compose1, m)?)?;
     m.add_function(wrap_pyfunction!(_qmul1, m)?)?;
     m.add_function(wrap_pyfunction!(_register_fast, m)?)?;
