@@ -80,3 +80,15 @@ def so3_spline_keys(times: Arr[F], q: Arr[F]) -> Arr[F]: ...
 def so3_spline_eval(times: Arr[F], q: Arr[F], coeffs: Arr[F], t: Arr[F], order: int) -> Arr[F]: ...
 def so2_mean(z: Arr[F], weights: Optional[Arr[F]], groups: int) -> Arr[F]: ...
 def so2_align_vectors(a: Arr[F], b: Arr[F], weights: Optional[Arr[F]]) -> Tuple[Arr[F], float]: ...
+
+# Private entry points, left out of these stubs (tests/test_stubs.py holds the stubs to
+# exactly the public names), all used by python/rotkit only:
+#   _register_fast(cls, ndarray, from_quat, from_rotvec, from_matrix, from_euler)
+#   _from_quat(quat, *, scalar_first=False), _from_rotvec(rotvec, degrees=False),
+#   _from_matrix(matrix, *, assume_valid=False), _from_euler(seq, angles, degrees=False):
+#       Rotation's constructors; the common NumPy case straight to the kernel, every
+#       other call to the Python implementations registered above.
+#   _compose1(a, b, cls), _qmul1(p, q, cls): the product of two single rotations /
+#       quaternions of exactly cls, else None.
+#   _matrix1(q): (4,) -> (3, 3).   _atan2(yx): (n, 2) rows [y, x] -> (n, 1), the
+#       kernels' own atan2 (for tests/test_vmath.py).

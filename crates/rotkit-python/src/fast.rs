@@ -49,13 +49,19 @@ fn registry(py: Python<'_>) -> PyResult<&Registry> {
         .ok_or_else(|| pyo3::exceptions::PyRuntimeError::new_err("rotkit.rotation has not registered its constructors"))
 }
 
-/// `(ndim, shape)` of `a` when it is exactly a `numpy.ndarray` (no subclass) of
-/// native float32 or float64, as `as_real` would pass it through unchanged.
+/// The shape of `a` when it is exactly a `numpy.ndarray` (no subclass) of native
+/// float32 or float64, as `as_real` would pass it through unchanged.
 fn float_array<'py>(reg: &Registry, a: &Bound<'py, PyAny>) -> Option<Vec<usize>> {
     if !a.get_type().is(reg.ndarray.bind(a.py())) || !(is_f32(a) || a.cast::<PyArrayDyn<f64>>().is_ok()) {
         return None;
     }
     Some(a.cast::<PyUntypedArray>().ok()?.shape().to_vec())
+}
+
+/// Whether `a` is such an array of one row `(k,)` or of rows `(n, k)`: what the
+/// constructors' single-call shortcut in `rotation.py` takes.
+fn float_rows(reg: &Registry, a: &Bound<'_, PyAny>, k: usize) -> bool {
+    float_array(reg, a).is_some_and(|s| matches!(s.len(), 1 | 2) && s.last() == Some(&k))
 }
 
 /// `Some(v)` when `kwargs` holds at most the one keyword `key`, with a `bool` value
@@ -80,10 +86,8 @@ fn _from_quat<'py>(py: Python<'py>, args: &Bound<'py, PyTuple>, kwargs: Option<&
     let reg = registry(py)?;
     if args.len() == 1 {
         let q = args.get_item(0)?;
-        if let (Some(shape), Some(sf)) = (float_array(reg, &q), bool_option(kwargs, "scalar_first")) {
-            if matches!(shape.len(), 1 | 2) && shape.last() == Some(&4) {
-                return crate::so3::so3_from_quat(py, &q, sf, Some(reg.cls.bind(py)));
-            }
+        if let Some(sf) = bool_option(kwargs, "scalar_first").filter(|_| float_rows(reg, &q, 4)) {
+            return crate::so3::so3_from_quat(py, &q, sf, Some(reg.cls.bind(py)));
         }
     }
     reg.from_quat.bind(py).call(args, kwargs)
@@ -96,10 +100,8 @@ fn _from_rotvec<'py>(py: Python<'py>, args: &Bound<'py, PyTuple>, kwargs: Option
     let reg = registry(py)?;
     if args.len() == 1 && bool_option(kwargs, "degrees") == Some(false) {
         let v = args.get_item(0)?;
-        if let Some(shape) = float_array(reg, &v) {
-            if matches!(shape.len(), 1 | 2) && shape.last() == Some(&3) {
-                return crate::so3::so3_from_rotvec(py, &v, Some(reg.cls.bind(py)));
-            }
+        if float_rows(reg, &v, 3) {
+            return crate::so3::so3_from_rotvec(py, &v, Some(reg.cls.bind(py)));
         }
     }
     reg.from_rotvec.bind(py).call(args, kwargs)
@@ -141,9 +143,9 @@ fn _from_euler<'py>(py: Python<'py>, args: &Bound<'py, PyTuple>, kwargs: Option<
     let reg = registry(py)?;
     if args.len() == 2 && bool_option(kwargs, "degrees") == Some(false) {
         let (seq, a) = (args.get_item(0)?, args.get_item(1)?);
-        if let (Ok(s), Some(shape)) = (seq.cast_exact::<PyString>(), float_array(reg, &a)) {
+        if let Ok(s) = seq.cast_exact::<PyString>() {
             let s = s.to_str()?;
-            if matches!(shape.len(), 1 | 2) && shape.last() == Some(&s.chars().count()) {
+            if float_rows(reg, &a, s.chars().count()) {
                 return crate::so3::so3_from_euler(py, s, &a, Some(reg.cls.bind(py)));
             }
         }

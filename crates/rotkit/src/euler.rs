@@ -161,6 +161,18 @@ impl EulerSeq {
     }
 }
 
+/// The two gimbal-lock bands for data of precision `data_eps` computed in `T`:
+/// `(exact, tol)`. Within `exact` of the lock the third angle is set to 0 (see
+/// [`angles_from_abcd`] for why); within `tol` the rotation is reported as locked.
+/// `tol` is never below `exact`: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a rotation
+/// whose third angle is zeroed must also be reported as locked.
+#[inline(always)]
+pub(crate) fn lock_bands<T: Real>(data_eps: T) -> (T, T) {
+    let exact = (T::c(2.0) * T::eps()).max(T::c(GIMBAL_LOCK_TOL).min(data_eps));
+    let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * data_eps.max(T::eps()));
+    (exact, tol)
+}
+
 /// `a b − c d` with one rounding plus an ulp (Kahan's algorithm with an FMA).
 #[inline(always)]
 pub(crate) fn diff_prod<T: Real>(a: T, b: T, c: T, d: T) -> T {
@@ -199,14 +211,12 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     // |a|, |b|, |c|, |d| ≤ 2 for a unit quaternion, so the plain square roots cannot
     // overflow, and they vectorize where `hypot` is a libm call.
     let mid = two * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
-    // Never below the `exact` threshold: in f32, 8 eps (9.5e-7) exceeds 1e-7, and a
-    // rotation whose third angle is zeroed must also be reported as locked.
-    let tol = T::c(GIMBAL_LOCK_TOL).max(T::c(8.0) * data_eps.max(T::eps()));
+    let (exact, tol) = lock_bands(data_eps);
     let near0 = mid.abs() <= tol;
     let near_pi = (mid - pi).abs() <= tol;
     let locked = near0 || near_pi;
-    // Exactly locked to rounding: only the sum (near 0) or difference (near π) of the
-    // outer angles is defined, so the third one (in the order written) becomes 0.
+    // Exactly locked to rounding (`exact`): only the sum (near 0) or difference (near π)
+    // of the outer angles is defined, so the third one (in the order written) becomes 0.
     // Zeroing it costs about the distance to the lock in the quaternion; keeping two
     // outer angles that nearly cancel costs their rounding to the data's precision, up
     // to an ulp of π between them. Computing in the data's own precision the band is one
@@ -216,7 +226,6 @@ fn angles_from_abcd<T: Real>(a: T, b: T, c: T, d: T, lamb: T, extrinsic: bool, s
     // near ±π that cancel to 3e-10 cost 1.0 float32 eps once rounded, against scipy's
     // 0.98–0.997 over 25 000 small-angle rotations per proper sequence; with 1e-7 the
     // two agree in every sequence.
-    let exact = (T::c(2.0) * T::eps()).max(T::c(GIMBAL_LOCK_TOL).min(data_eps));
     let (mut first, mut last);
     if mid.abs() <= exact || (mid - pi).abs() <= exact {
         // 2 arg(a + ib) near 0, 2 arg(c + id) near π, in [−2π, 2π].

@@ -290,12 +290,8 @@ pub fn to_euler<T: Real<Wide = f64>>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>
     // The extrinsic order; intrinsic is its reverse.
     let (i, j, k0) = if intrinsic { (ax[2], ax[1], ax[0]) } else { (ax[0], ax[1], ax[2]) };
     let data_eps = T::eps().widen();
-    let plan = EulerPlan {
-        extrinsic: !intrinsic,
-        // The bands of `euler::angles_from_abcd`, with the same reasons.
-        exact: (2.0 * f64::EPSILON).max(crate::euler::GIMBAL_LOCK_TOL.min(data_eps)),
-        tol: crate::euler::GIMBAL_LOCK_TOL.max(8.0 * data_eps.max(f64::EPSILON)),
-    };
+    let (exact, tol) = crate::euler::lock_bands(data_eps);
+    let plan = EulerPlan { extrinsic: !intrinsic, exact, tol };
     let locked = AtomicBool::new(false);
     macro_rules! run {
         ($i:literal, $j:literal, $sym:literal) => {
