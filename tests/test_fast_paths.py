@@ -419,27 +419,79 @@ def test_compiled_constructors_keep_their_documented_signatures():
 
 
 def test_single_products_checked_in_the_extension_fall_back_for_everything_else():
-    """Rotation.__mul__ and Quaternion.__mul__ first ask _rk for the single-operand
-    product (exact class, one row each, same dtype); every other operand pair must
-    still take the general path and give what it gave."""
+    """Rotation.__mul__, Rotation.inv and Quaternion.__mul__ are C methods that take two
+    single operands of exactly the class (one row each, same dtype) themselves; every
+    other operand pair must still take the general path and give what it gave."""
     q = unit_quats(3, 21)
     a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
     ab = rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:2])
     np.testing.assert_array_equal((a * b).as_quat(), ab.as_quat()[0])
-    assert _rk._compose1(a, rk.Rotation.from_quat(q[:2]), rk.Rotation) is None
-    assert _rk._compose1(a, rk.Rotation.from_quat(q[1].astype(np.float32)), rk.Rotation) is None
-    assert _rk._compose1(a, 3.0, rk.Rotation) is None
+    np.testing.assert_array_equal(a.inv().as_quat(), rk.Rotation.from_quat(q[:1]).inv().as_quat()[0])
     # Mixed dtypes, batches and foreign operands through the general path.
     assert (a * rk.Rotation.from_quat(q[1].astype(np.float32))).as_quat().dtype == np.float64
     assert (a * rk.Rotation.from_quat(q[1:])).as_quat().shape == (2, 4)
+    assert (rk.Rotation.from_quat(q[1:]) * a).as_quat().shape == (2, 4)
     with pytest.raises(TypeError):
         a * 3.0
+    with pytest.raises(TypeError):
+        3.0 * a
+    with pytest.raises(TypeError):
+        a * rk.Quaternion(1.0)
+    with pytest.raises(TypeError):
+        rk.Rotation.inv(3.0)
     P, Q = rk.Quaternion(1.0, 2.0, 3.0, 4.0), rk.Quaternion(-0.5, 0.25, 2.0, 1.0)
     w = np.array([1 * -0.5 - 2 * 0.25 - 3 * 2 - 4 * 1, 1 * 0.25 + 2 * -0.5 + 3 * 1 - 4 * 2,
                   1 * 2 - 2 * 1 + 3 * -0.5 + 4 * 0.25, 1 * 1 + 2 * 2 - 3 * 0.25 + 4 * -0.5])
     np.testing.assert_array_equal((P * Q).wxyz, w)
-    assert _rk._qmul1(P, 2.0, rk.Quaternion) is None
     np.testing.assert_array_equal((P * 2.0).wxyz, 2 * P.wxyz)
+    np.testing.assert_array_equal((2.0 * P).wxyz, 2 * P.wxyz)
+    np.testing.assert_array_equal((np.float64(2.0) * P).wxyz, 2 * P.wxyz)
+    # Products of products: inline operands (no array made yet) on both sides.
+    np.testing.assert_array_equal(((P * Q) * (Q * P)).wxyz, hamilton(w, hamilton(Q.wxyz, P.wxyz)))
+    abba = (a * b) * (b * a)
+    np.testing.assert_array_equal(abba.as_quat(), (ab * (rk.Rotation.from_quat(q[1:2]) * rk.Rotation.from_quat(q[:1]))).as_quat()[0])
+
+
+class _SubRotation(rk.Rotation):
+    __slots__ = ()
+
+
+@pytest.mark.parametrize("dt", [np.float64, np.float32])
+def test_single_results_held_inline_read_as_arrays(dt):
+    """A single product keeps its row inline until Python reads `_quat`; then it is an
+    array like any other: right dtype and shape, writable, fresh per rotation, and
+    pickled, copied and indexed as before."""
+    import copy
+    import pickle
+
+    q = unit_quats(2, 5, dt)
+    a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
+    want = (rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:])).as_quat()[0]
+    r = a * b
+    assert r.single
+    x = r.as_quat()
+    assert x.dtype == dt and x.shape == (4,)
+    np.testing.assert_array_equal(x, want)
+    assert r._quat is r._quat  # made once, then kept
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(a * b)).as_quat(), want)
+    np.testing.assert_array_equal(copy.deepcopy(a * b).as_quat(), want)
+    np.testing.assert_array_equal(copy.copy(a * b).as_quat(), want)
+    np.testing.assert_array_equal(rk.Rotation.concatenate([a * b, a * b]).as_quat(), [want, want])
+    np.testing.assert_array_equal((a * b).as_matrix(), rk.Rotation.from_quat(want).as_matrix())
+    i = a.inv()
+    np.testing.assert_array_equal(i.as_quat(), rk.Rotation.from_quat(q[:1]).inv().as_quat()[0])
+    # Storing a new array replaces an inline value.
+    s = a * b
+    s._quat = np.array([0.0, 0.0, 0.0, 1.0], dt)
+    np.testing.assert_array_equal(s.as_quat(), [0, 0, 0, 1])
+    np.testing.assert_array_equal((s * a).as_quat(), a.as_quat())
+    # Subclasses take the general path and keep their class there.
+    sa = _SubRotation.from_quat(q[0])
+    assert isinstance(sa * b, rk.Rotation)
+    np.testing.assert_allclose((sa * b).as_quat(), want, rtol=0, atol=4 * np.finfo(dt).eps)
+    # An instance with nothing stored reads as an unset attribute.
+    with pytest.raises(AttributeError):
+        object.__new__(rk.Rotation)._quat
 
 
 @pytest.mark.parametrize("dt", [np.float64, np.float32])

@@ -88,7 +88,10 @@ def so2_align_vectors(a: Arr[F], b: Arr[F], weights: Optional[Arr[F]]) -> Tuple[
 #   _from_matrix(matrix, *, assume_valid=False), _from_euler(seq, angles, degrees=False):
 #       Rotation's constructors; the common NumPy case straight to the kernel, every
 #       other call to the Python implementations registered above.
-#   _compose1(a, b, cls), _qmul1(p, q, cls): the product of two single rotations /
-#       quaternions of exactly cls, else None.
+#   _RotationBase, _QuaternionBase: the compiled base classes of Rotation and
+#       Quaternion, holding `_quat` / `_q` (an array, or one row inline).
+#   _install_method(cls, name, which, fallback, ndarray): puts the C method `which`
+#       (rotation_mul, rotation_inv, quaternion_mul) in cls as `name`; it takes two
+#       single (4,) operands of exactly cls itself and calls fallback otherwise.
 #   _matrix1(q): (4,) -> (3, 3).   _atan2(yx): (n, 2) rows [y, x] -> (n, 1), the
 #       kernels' own atan2 (for tests/test_vmath.py).

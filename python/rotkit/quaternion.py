@@ -17,7 +17,6 @@ __all__ = ["Quaternion"]
 
 
 _new = object.__new__
-_qmul1 = _rk._qmul1
 
 
 def _wrap(arr: np.ndarray) -> "Quaternion":
@@ -30,7 +29,7 @@ def _scalar_like(x) -> bool:
     return isinstance(x, (numbers.Real, np.floating, np.integer)) and not isinstance(x, (bool, np.bool_))
 
 
-class Quaternion:
+class Quaternion(_rk._QuaternionBase):
     """A quaternion ``w + x i + y j + z k``, or an array of them.
 
     Parameters
@@ -51,7 +50,8 @@ class Quaternion:
     -28 - 19i + 26j - 3k
     """
 
-    __slots__ = ("_q",)
+    # `_q` (w, x, y, z) is an attribute of the compiled base class, as Rotation's `_quat`.
+    __slots__ = ()
     __array_priority__ = 100  # make ndarray * Quaternion defer to __rmul__
 
     def __init__(self, w, x=0.0, y=0.0, z=0.0):
@@ -174,11 +174,8 @@ class Quaternion:
 
     # ------------------------------------------------------------------ operators
     def __mul__(self, other):
-        # One quaternion each: one call, which checks that case and builds the result
-        # (None otherwise).
-        r = _qmul1(self, other, Quaternion)
-        if r is not None:
-            return r
+        # Replaced below the class by a C method that takes one quaternion each itself
+        # and calls this for everything else.
         if type(other) is Quaternion:
             a, b = self._q, other._q
             # Fast path: equal shapes and dtypes need no broadcasting or casting, and
@@ -387,3 +384,6 @@ Quaternion.one = _wrap(np.array([1.0, 0.0, 0.0, 0.0]))
 Quaternion.i = _wrap(np.array([0.0, 1.0, 0.0, 0.0]))
 Quaternion.j = _wrap(np.array([0.0, 0.0, 1.0, 0.0]))
 Quaternion.k = _wrap(np.array([0.0, 0.0, 0.0, 1.0]))
+
+
+_rk._install_method(Quaternion, "__mul__", "quaternion_mul", Quaternion.__mul__, np.ndarray)

@@ -22,7 +22,6 @@ __all__ = ["Rotation"]
 # A module-level name: looking up `object` and then its attribute costs a tenth of a
 # single-rotation call.
 _new = object.__new__
-_compose1 = _rk._compose1
 _matrix1 = _rk._matrix1
 
 
@@ -76,7 +75,7 @@ def _num(num, name: str) -> int:
     return int(num)
 
 
-class Rotation:
+class Rotation(_rk._RotationBase):
     """Rotations in 3 dimensions, stored as unit quaternions.
 
     The same interface as ``scipy.spatial.transform.Rotation``: ``from_*``
@@ -102,7 +101,10 @@ class Rotation:
     array([ 0.18071281,  0.60670195, -0.18071281, -0.75272738])
     """
 
-    __slots__ = ("_quat", "__weakref__")
+    # The quaternions live in `_quat`, an attribute of the compiled base class: an
+    # array (..., 4), or one row held inline until first read (crates/rotkit-python/
+    # src/holder.rs).
+    __slots__ = ("__weakref__",)
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
         q = as_real(quat, "quat")
@@ -365,11 +367,8 @@ class Rotation:
 
     def __mul__(self, other) -> "Rotation":
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
-        # One rotation each, the common case in control loops: one call, which checks
-        # that case and builds the result (None otherwise).
-        r = _compose1(self, other, Rotation)
-        if r is not None:
-            return r
+        # Replaced below the class by a C method that takes one rotation each (the
+        # common case in control loops) itself and calls this for everything else.
         if not isinstance(other, Rotation):
             return NotImplemented
         a, b = self._quat, other._quat
@@ -383,6 +382,7 @@ class Rotation:
 
     def inv(self) -> "Rotation":
         """The inverse rotations."""
+        # Replaced below the class by a C method, as __mul__.
         q = self._quat
         if q.ndim <= 2:
             return _rk.so3_inverse(q, Rotation)
@@ -578,6 +578,8 @@ class Rotation:
 _py_from_quat, _py_from_rotvec = Rotation.from_quat, Rotation.from_rotvec
 _py_from_matrix, _py_from_euler = Rotation.from_matrix, Rotation.from_euler
 _rk._register_fast(Rotation, np.ndarray, _py_from_quat, _py_from_rotvec, _py_from_matrix, _py_from_euler)
+_rk._install_method(Rotation, "__mul__", "rotation_mul", Rotation.__mul__, np.ndarray)
+_rk._install_method(Rotation, "inv", "rotation_inv", Rotation.inv, np.ndarray)
 Rotation.from_quat = staticmethod(_rk._from_quat)
 Rotation.from_rotvec = staticmethod(_rk._from_rotvec)
 Rotation.from_matrix = staticmethod(_rk._from_matrix)

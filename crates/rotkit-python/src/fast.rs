@@ -174,41 +174,6 @@ fn one_matrix<'py, T: crate::marshal::Float>(m: &Bound<'py, PyAny>) -> PyResult<
     Ok(numpy::PyArray1::from_slice(py, &out[0]).into_any())
 }
 
-/// The two slot values when `a` and `b` are both exactly `cls` and hold one row each
-/// (1-D) of the same dtype: the operands of a single product.
-fn single_pair<'py>(
-    cls: &Bound<'py, PyType>,
-    slot: &Bound<'py, PyString>,
-    a: &Bound<'py, PyAny>,
-    b: &Bound<'py, PyAny>,
-) -> PyResult<Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>> {
-    use crate::marshal::slot_value;
-    let (Some(qa), Some(qb)) = (slot_value(cls, slot, a)?, slot_value(cls, slot, b)?) else { return Ok(None) };
-    let one = |q: &Bound<'py, PyAny>| q.cast::<PyUntypedArray>().is_ok_and(|u| u.ndim() == 1);
-    Ok((one(&qa) && one(&qb) && is_f32(&qa) == is_f32(&qb)).then_some((qa, qb)))
-}
-
-/// `a * b` for two single rotations of exactly `cls` (`Rotation`), else None: the
-/// first step of `Rotation.__mul__`, whose checks cost a third of a single product
-/// when written in Python.
-#[pyfunction]
-fn _compose1<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
-    match single_pair(cls, pyo3::intern!(py, "_quat"), a, b)? {
-        Some((qa, qb)) => crate::so3::so3_compose(py, &qa, &qb, Some(cls)).map(Some),
-        None => Ok(None),
-    }
-}
-
-/// `p * q` for two single quaternions of exactly `cls` (`Quaternion`), else None, as
-/// [`_compose1`].
-#[pyfunction]
-fn _qmul1<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
-    match single_pair(cls, pyo3::intern!(py, "_q"), p, q)? {
-        Some((a, b)) => crate::quat::quat_mul(py, &a, &b, Some(cls)).map(Some),
-        None => Ok(None),
-    }
-}
-
 /// The `(3, 3)` matrix of one stored rotation `q` (`(4,)`, float32 or float64): the
 /// single case of `Rotation.as_matrix`, without the NumPy reshape of `(9,)` (a sixth
 /// of the call).
@@ -238,8 +203,6 @@ fn _matrix1<'py>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, 
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_matrix1, m)?)?;
-    m.add_function(wrap_pyfunction!(_compose1, m)?)?;
-    m.add_function(wrap_pyfunction!(_qmul1, m)?)?;
     m.add_function(wrap_pyfunction!(_register_fast, m)?)?;
     m.add_function(wrap_pyfunction!(_from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(_from_rotvec, m)?)?;

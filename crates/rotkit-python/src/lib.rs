@@ -10,7 +10,9 @@
 
 mod errors;
 mod fast;
+mod holder;
 mod marshal;
+mod methods;
 mod quat;
 mod so2;
 mod so3;
@@ -78,5 +80,7 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     so3::register(m)?;
     interp::register(m)?;
     fast::register(m)?;
+    methods::register(m)?;
+    holder::register(m)?;
     Ok(())
 }

@@ -251,99 +251,16 @@ pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize
     }
 }
 
-/// `value` as the `_quat` of a new instance of `cls` (the Python `Rotation`), or `value`
-/// itself when `cls` is None.
-///
-/// For the single-rotation shortcuts: building the instance here costs a fifth of what
-/// `object.__new__(Rotation)` and the attribute store cost from Python (0.3 µs on this
-/// machine, a fifth of a single compose). Equivalent to `object.__new__(cls)`: a Python
-/// class's `tp_alloc` is `PyType_GenericAlloc`, which zeroes the slots and tracks the
-/// object for the garbage collector.
+/// The rotation(s) `value` (an array `(..., 4)`) as a new instance of `cls`, or `value`
+/// itself when `cls` is None. `cls` subclasses `_RotationBase` ([`crate::holder`]).
 pub fn rotation<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     match cls {
         None => Ok(value),
-        Some(cls) => instance(cls, pyo3::intern!(cls.py(), "_quat"), value),
+        Some(cls) => crate::holder::with_array(cls, value),
     }
 }
 
-/// [`rotation`] for `rotkit.Quaternion`, whose slot is `_q`.
+/// [`rotation`] for `rotkit.Quaternion` (`_QuaternionBase`).
 pub fn quaternion<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    match cls {
-        None => Ok(value),
-        Some(cls) => instance(cls, pyo3::intern!(cls.py(), "_q"), value),
-    }
-}
-
-fn instance<'py>(cls: &Bound<'py, pyo3::types::PyType>, slot: &Bound<'py, pyo3::types::PyString>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let obj = alloc(cls)?;
-    match slot_offset(cls, slot)? {
-        // SAFETY: `off` is where this type keeps `slot`, found by `slot_offset` on an
-        // instance of this very type; a fresh instance's slots are null (zeroed by
-        // PyType_GenericAlloc), so the store leaks nothing, and it takes over the
-        // reference that `into_ptr` gives up, as the slot descriptor's store would.
-        Some(off) => unsafe { *obj.as_ptr().cast::<u8>().add(off).cast::<*mut pyo3::ffi::PyObject>() = value.into_ptr() },
-        None => obj.setattr(slot, value)?,
-    }
-    Ok(obj)
-}
-
-/// The value of the `__slots__` entry `slot` of `obj`, an instance of exactly `cls`
-/// (checked), read at its probed offset; `None` when the slot is empty or the offset
-/// is not known for `cls`.
-pub fn slot_value<'py>(
-    cls: &Bound<'py, pyo3::types::PyType>,
-    slot: &Bound<'py, pyo3::types::PyString>,
-    obj: &Bound<'py, PyAny>,
-) -> PyResult<Option<Bound<'py, PyAny>>> {
-    if !obj.get_type().is(cls) {
-        return Ok(None);
-    }
-    let Some(off) = slot_offset(cls, slot)? else { return Ok(None) };
-    // SAFETY: `obj` is an instance of `cls`, whose `slot` lives at `off`; the pointer is
-    // null or a reference the instance holds, borrowed here while `obj` is alive.
-    let p = unsafe { *obj.as_ptr().cast::<u8>().add(off).cast::<*mut pyo3::ffi::PyObject>() };
-    // SAFETY: a non-null slot value is a live object.
-    Ok((!p.is_null()).then(|| unsafe { Bound::from_borrowed_ptr(obj.py(), p) }))
-}
-
-/// A new, empty instance of `cls`, as `object.__new__(cls)`.
-fn alloc<'py>(cls: &Bound<'py, pyo3::types::PyType>) -> PyResult<Bound<'py, PyAny>> {
-    // SAFETY: `cls` is a live type object; a null return carries the Python error.
-    unsafe { Bound::from_owned_ptr_or_err(cls.py(), pyo3::ffi::PyType_GenericAlloc(cls.as_type_ptr(), 0)) }
-}
-
-/// The byte offset of the `__slots__` entry `slot` in instances of `cls`, found once
-/// per slot name by storing a marker object through the slot's descriptor in a probe
-/// instance and finding it in the instance's memory; `None` for any other class than
-/// the one probed first (the stores then go through `setattr`). Storing there directly
-/// saves the descriptor lookup, a third of building an instance (0.09 µs here). (The
-/// limited API hides the descriptor's own offset field.)
-pub(crate) fn slot_offset(cls: &Bound<'_, pyo3::types::PyType>, slot: &Bound<'_, pyo3::types::PyString>) -> PyResult<Option<usize>> {
-    use pyo3::sync::PyOnceLock;
-    type Found = (usize, Option<usize>); // (type object address, offset)
-    static ROTATION: PyOnceLock<Found> = PyOnceLock::new();
-    static QUATERNION: PyOnceLock<Found> = PyOnceLock::new();
-    let py = cls.py();
-    let cell = if slot.to_str()? == "_quat" { &ROTATION } else { &QUATERNION };
-    let probe = || -> PyResult<Found> {
-        let obj = alloc(cls)?;
-        let marker = pyo3::types::PyTuple::new(py, [0u8])?; // a fresh object nobody else holds
-        obj.setattr(slot, &marker)?;
-        let size: usize = cls.getattr(pyo3::intern!(py, "__basicsize__"))?.extract()?;
-        let word = std::mem::size_of::<*mut pyo3::ffi::PyObject>();
-        let head = std::mem::size_of::<pyo3::ffi::PyObject>();
-        let found = (head..size).step_by(word).find(|&off| {
-            // SAFETY: `off + word <= size`, inside the instance's basic layout.
-            unsafe { *obj.as_ptr().cast::<u8>().add(off).cast::<*mut pyo3::ffi::PyObject>() == marker.as_ptr() }
-        });
-        Ok((cls.as_ptr() as usize, found))
-    };
-    let (ty, off) = match cell.get(py) {
-        Some(f) => *f,
-        None => {
-            let f = probe()?;
-            *cell.get_or_init(py, || f)
-        }
-    };
-    Ok(if ty == cls.as_ptr() as usize { off } else { None })
+    rotation(cls, value)
 }
