@@ -174,6 +174,22 @@ pub fn check_rotvec<T: F>(data: &[u8]) {
             assert!(err <= 8.0 * T::eps().f() * nv + floor, "rotvec round trip {v:?} -> {back:?}");
         }
     }
+    // The batch kernel (a series for θ ≤ π, the core beyond it): the first
+    // non-finite vector's error, else a unit quaternion of the core's rotation.
+    let mut out = [[T::zero(); 4]];
+    match rotkit::batch::so3::from_rotvec(&[v], &mut out) {
+        Ok(()) => {
+            assert!(finite(&v), "batch from_rotvec accepted {v:?}");
+            let b = Quaternion::from_xyzw(out[0]);
+            assert_unit("batch from_rotvec", &v, b);
+            // The kernels compute float32 in f64: against the core in f64 (in f32 the
+            // core's own half angle is off by ~θ·2⁻²⁴).
+            let b64 = UnitQuaternion::new_unchecked(Quaternion::from_xyzw(out[0].map(|x| x.f())));
+            let d = rot_dist(b64, UnitQuaternion::from_rotvec(v.map(|x| x.f()))) / T::eps().f();
+            assert!(d <= 4.0, "batch from_rotvec({v:?}) is {d} eps from the core's");
+        }
+        Err((i, e)) => assert!(i == 0 && !finite(&v), "batch from_rotvec({v:?}): {e}"),
+    }
     if let Some(u) = some_rotation::<T>(&mut r) {
         let back = UnitQuaternion::from_rotvec(u.to_rotvec());
         let d = rot_dist(u, back) / T::eps().f();

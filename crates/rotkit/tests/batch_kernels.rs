@@ -179,7 +179,13 @@ macro_rules! batch_laws {
                 batch::so3::to_rotvec(&a, &mut v);
                 assert!((0..n).all(|i| v[i] == st(rot(&a[i]).to_rotvec())));
                 batch::so3::from_rotvec(&v, &mut back).unwrap();
-                assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::from_rotvec(wd(v[i])))));
+                // Angles ≤ π take the kernel's own series (`vmath::rotvec_quat`), not the
+                // core's sin/cos: within an ulp or two of the core, not bit for bit.
+                for i in 0..n {
+                    let want = sq(UnitQuaternion::from_rotvec(wd(v[i])));
+                    let d = (0..4).map(|k| (back[i][k].widen() - want[k].widen()).abs()).fold(0.0, f64::max);
+                    assert!(d <= 2.0 * eps::<T>(), "from_rotvec, n = {n}, i = {i}: {:?} against {want:?}", back[i]);
+                }
                 let raw = quats(n, 7);
                 batch::so3::from_quat(&raw, false, &mut back).unwrap();
                 assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(raw[i]))).unwrap())));
@@ -271,6 +277,58 @@ macro_rules! batch_laws {
                 assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[i]), t[0].widen()))), "n = {n}");
                 batch::so3::slerp(&a[..1], &b[..1], &t, &mut out);
                 assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[0]), t[i].widen()))), "n = {n}");
+            }
+        }
+
+        /// Rotation vectors of angle beyond π go to the core's `from_rotvec` (bit for bit),
+        /// mixed in one batch with those the series takes, on both sides of the threads'
+        /// threshold; a non-finite one anywhere is reported by its first index.
+        #[test]
+        fn from_rotvec_kernel_takes_long_vectors_to_the_core_and_reports_the_first_bad_one() {
+            let pi = std::f64::consts::PI;
+            for n in SIZES {
+                let mut r = Rng(21);
+                let v: Vec<[T; 3]> = (0..n)
+                    .map(|i| {
+                        let a = [r.next(), r.next(), r.next()];
+                        let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt().max(1e-3);
+                        // Every third beyond π (up to 100 rad), the others up to π.
+                        let theta = if i % 3 == 0 { pi + (r.next() + 1.0) * 50.0 } else { (r.next() + 1.0) * 0.5 * pi };
+                        a.map(|c| T::c(c / l * theta))
+                    })
+                    .collect();
+                let mut out = vec![[T::zero(); 4]; n];
+                batch::so3::from_rotvec(&v, &mut out).unwrap();
+                for i in 0..n {
+                    let w = wd(v[i]);
+                    let want = sq(UnitQuaternion::from_rotvec(w));
+                    if (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt() > pi * (1.0 + 1e-12) {
+                        assert_eq!(out[i], want, "n = {n}, i = {i}");
+                    } else {
+                        let d = (0..4).map(|k| (out[i][k].widen() - want[k].widen()).abs()).fold(0.0, f64::max);
+                        assert!(d <= 2.0 * eps::<T>(), "n = {n}, i = {i}");
+                    }
+                }
+                // Closed form: a quarter turn about each axis, and the half turn.
+                for (theta, s, c) in [(pi / 2.0, (pi / 4.0).sin(), (pi / 4.0).cos()), (pi, 1.0, 0.0)] {
+                    for k in 0..3 {
+                        let mut a = [T::zero(); 3];
+                        a[k] = T::c(theta);
+                        let mut q = [[T::zero(); 4]];
+                        batch::so3::from_rotvec(&[a], &mut q).unwrap();
+                        let mut want = [0.0; 4];
+                        want[k] = s * theta / T::c(theta).widen();
+                        want[3] = c;
+                        let d = (0..4).map(|j| (q[0][j].widen() - want[j]).abs()).fold(0.0, f64::max);
+                        assert!(d <= eps::<T>(), "theta = {theta}, axis {k}: {:?}", q[0]);
+                    }
+                }
+                let mut bad = v.clone();
+                bad[n - 1][2] = T::infinity();
+                bad[n / 2][0] = T::nan();
+                let (idx, err) = batch::so3::from_rotvec(&bad, &mut out).unwrap_err();
+                assert_eq!(idx, n / 2, "n = {n}");
+                assert!(matches!(err, rotkit::Error::NonFinite { .. }));
             }
         }
 

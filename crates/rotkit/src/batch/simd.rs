@@ -274,3 +274,12 @@ pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, cons
 pub(super) unsafe fn atan2_loop(y: &[f64], x: &[f64], out: &mut [f64]) {
     super::vmath::atan2_serial(y, x, out)
 }
+
+/// [`so3::rotvec_serial`](super::so3::rotvec_serial) compiled for AVX2 + FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn rotvec_loop<T: crate::Real<Wide = f64>>(out: &mut [[T; 4]], v: &[[T; 3]]) -> bool {
+    super::so3::rotvec_serial::<T>(out, v)
+}

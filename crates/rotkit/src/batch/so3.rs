@@ -234,10 +234,58 @@ pub fn from_matrix<T: Real>(m: &[M<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
 
 /// From rotation vectors (radians).
 /// Errors at the first non-finite vector, before writing anything.
-pub fn from_rotvec<T: Real>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
-    first_non_finite(v, "rotation vector")?;
-    map(v, out, |v| o::<T>(UnitQuaternion::from_rotvec(wv(v))));
+pub fn from_rotvec<T: Real<Wide = f64>>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail> {
+    // The finiteness check rides on the kernel's domain test (a non-finite vector is
+    // outside it), so the input is read once; only then is the first one looked for.
+    let bad = AtomicBool::new(false);
+    super::map_chunks(v, out, |o, i| {
+        if rotvec_loop::<T>(o, i) {
+            bad.store(true, Ordering::Relaxed);
+        }
+    });
+    if bad.into_inner() {
+        first_non_finite(v, "rotation vector")?;
+    }
     Ok(())
+}
+
+/// [`rotvec_serial`] over a chunk, compiled for AVX2 + FMA where the CPU has them.
+fn rotvec_loop<T: Real<Wide = f64>>(out: &mut [Q<T>], v: &[V<T>]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        return unsafe { super::simd::rotvec_loop::<T>(out, v) };
+    }
+    rotvec_serial::<T>(out, v)
+}
+
+/// The loop of [`rotvec_loop`] (`inline(always)`: it takes the features of the function
+/// it is compiled into). Angles up to π, nearly all of them in practice, take the
+/// branch-free series of [`vmath::rotvec_quat`](super::vmath::rotvec_quat); the rest
+/// are redone afterwards by the core's `UnitQuaternion::from_rotvec`, which reduces
+/// the angle with libm's `sin`/`cos`. Returns whether a vector was not finite (its
+/// row is then left unwritten or meaningless: the caller reports an error).
+#[inline(always)]
+pub(super) fn rotvec_serial<T: Real<Wide = f64>>(out: &mut [Q<T>], v: &[V<T>]) -> bool {
+    let mut far = false;
+    for (o, v) in out.iter_mut().zip(v) {
+        let (q, ok) = super::vmath::rotvec_quat(v.map(T::widen));
+        *o = q.map(T::narrow);
+        far |= !ok;
+    }
+    let mut bad = false;
+    if far {
+        for (slot, v) in out.iter_mut().zip(v) {
+            if !super::vmath::rotvec_quat(v.map(T::widen)).1 {
+                if not_finite(v) {
+                    bad = true;
+                } else {
+                    *slot = o::<T>(UnitQuaternion::from_rotvec(wv(v)));
+                }
+            }
+        }
+    }
+    bad
 }
 
 /// To rotation vectors.

@@ -153,3 +153,100 @@ pub(super) fn atan2_serial(y: &[f64], x: &[f64], out: &mut [f64]) {
         *o = atan2(*y, *x);
     }
 }
+
+/// With `u = h² ≤ π²/4`: `sin(h)/h = 1 − u/6 + u² P(u)` and `cos h = 1 − u/2 + u² Q(u)`.
+/// P and Q are Chebyshev fits of the tails (degree 6 and 7), ascending powers of u,
+/// printed by `benchmarks/fit_rotvec.py`, which also gives their errors: at most 6e-18
+/// and 1.5e-17 once rounded to doubles (0.03 and 0.07 eps).
+const SINC_TAIL: [f64; 7] = [
+    0.008333333333333333,
+    -0.00019841269841267667,
+    2.7557319222575655e-06,
+    -2.505210804230333e-08,
+    1.6059004059935032e-10,
+    -7.644794695678477e-13,
+    2.7413436997649855e-15,
+];
+const COS_TAIL: [f64; 8] = [
+    0.041666666666666664,
+    -0.001388888888888888,
+    2.480158730157985e-05,
+    -2.7557319221569563e-07,
+    2.0876756602875463e-09,
+    -1.1470712272749466e-11,
+    4.7778779252458453e-14,
+    -1.5218638369243573e-16,
+];
+/// 1/6 as a double-double (mpmath).
+const SIXTH: (f64, f64) = (0.16666666666666666, 9.25185853854297e-18);
+/// π² rounded: the largest `|v|²` [`rotvec_quat`] takes (θ = π).
+const PI2: f64 = 9.869604401089358;
+
+/// `c[k] · head · stepᵏ`: the series rewritten in `w = 4u` (exact, for powers of two).
+const fn scaled<const N: usize>(c: [f64; N], head: f64, step: f64) -> [f64; N] {
+    let mut out = c;
+    let mut f = head;
+    let mut k = 0;
+    while k < N {
+        out[k] = c[k] * f;
+        f *= step;
+        k += 1;
+    }
+    out
+}
+/// In `w = |v|² = 4u`: `sin(h)/(2h) = 1/2 − w/48 + w² P(w/4)/32`, `cos h = 1 − w/8 + w² Q(w/4)/16`.
+const HALF_SINC_W: [f64; 7] = scaled(SINC_TAIL, 1.0 / 32.0, 0.25);
+const COS_W: [f64; 8] = scaled(COS_TAIL, 1.0 / 16.0, 0.25);
+const FORTYEIGHTH: (f64, f64) = (SIXTH.0 / 8.0, SIXTH.1 / 8.0);
+
+#[inline(always)]
+fn horner<const N: usize>(c: &[f64; N], u: f64) -> f64 {
+    let mut p = c[N - 1];
+    for k in (0..N - 1).rev() {
+        p = p.mul_add(u, c[k]);
+    }
+    p
+}
+
+/// The quaternion `[x, y, z, w] = [sin(θ/2) v/θ, cos(θ/2)]` of the rotation vector
+/// `v` (θ = |v|), and whether `θ ≤ π`, the domain where it is computed here; outside
+/// it (and for non-finite `v`) the result is meaningless and the caller takes the
+/// core's `UnitQuaternion::from_rotvec`.
+///
+/// Branch-free, no square root, no division and no call: both `sin(h)/h` and `cos h`
+/// (h = θ/2) are series in `u = h² = |v|²/4`, so a loop of this vectorizes.
+/// - `|v|²` is taken with each square's rounding error recovered by FMA (the first
+///   half of Ogita, Rump & Oishi's Dot2). The two sums' roundings are left: recovering
+///   them too (TwoSum) took the error from 0.68 to 0.52 eps at random and from 0.87 to
+///   0.65 near π, but cost 8 % of the time, and the kernel is compute-bound.
+/// - The terms that matter, `1 − u/6` and `1 − u/2`, are formed as double-doubles
+///   (Fast2Sum: `1 − u/2` is exact when it is not Fast2Sum's case, by Sterbenz). The
+///   series tails beyond them (at most 0.05 and 0.24) take plain Horner rounding.
+/// - The vector part is `fma(v, s_hi/2, v s_lo/2)`: each component is rounded once,
+///   and the small product `v s_lo` adds an error of order 2⁻⁵⁸.
+///
+/// Measured against mpmath on 3000 vectors per set (`tests/test_rotvec_kernel.py`
+/// checks it): at most 0.68 eps per component for θ uniform in [0, π] and 0.87 within
+/// 1e-3 of π, where the libm form `sin(θ/2)/θ · v` (scipy's) reaches 1.07 and 1.33.
+#[inline(always)]
+pub fn rotvec_quat(v: [f64; 3]) -> ([f64; 4], bool) {
+    let [x, y, z] = v;
+    // |v|² = w + w_lo, less the two sums' roundings (see above).
+    let (px, py, pz) = (x * x, y * y, z * z);
+    let (ex, ey, ez) = (x.mul_add(x, -px), y.mul_add(y, -py), z.mul_add(z, -pz));
+    let w = (px + py) + pz;
+    let w_lo = (ex + ey) + ez;
+    let w2 = w * w;
+    // sin(h)/(2h) = s_hi + s_lo, with its head 1/2 − w/48 a double-double.
+    let a = w * FORTYEIGHTH.0;
+    let a_lo = w.mul_add(FORTYEIGHTH.0, -a) + w.mul_add(FORTYEIGHTH.1, w_lo * FORTYEIGHTH.0);
+    let s_hi = 0.5 - a; // a ≤ π²/48 < 1/2: Fast2Sum
+    let s_lo = w2.mul_add(horner(&HALF_SINC_W, w), ((0.5 - s_hi) - a) - a_lo);
+    // cos h = 1 − w/8 + w² Q(w/4)/16.
+    let b = 0.125 * w;
+    let c_hi = 1.0 - b;
+    let c = c_hi + w2.mul_add(horner(&COS_W, w), ((1.0 - c_hi) - b) - 0.125 * w_lo);
+    // v (s_hi + s_lo), rounded once by the FMA.
+    let vec = |x: f64| x.mul_add(s_hi, x * s_lo);
+    ([vec(x), vec(y), vec(z), c], w <= PI2)
+}
