@@ -17,11 +17,12 @@
 //!    (`benchmarks/fit_atan.py` prints it); its error is below 0.03 ulp of the result.
 //! 3. `atan2 = K ± (atan c + atan t)` with `K` ∈ {0, π/2, π} and `c` ∈ {0, 1}, `atan c`
 //!    and `K` held as two doubles each, split so that their high parts add exactly,
-//!    and one TwoSum: only the last addition rounds.
+//!    and one Fast2Sum (`|K ± atan c|` is 0 or at least π/4 > |t|): only the last
+//!    addition rounds.
 //!
 //! What remains is the rounding of the tail `t³ P(t²)`, up to 6 % of the result, about
 //! 0.15 ulp at worst. `tests/test_vmath.py` measures the whole against mpmath: at most
-//! 0.69 ulp, 99.6 % of results correctly rounded. (Four centres 0, 1/4, 1/2, 1 cut the
+//! 0.67 ulp, 99.6 % of results correctly rounded. (Four centres 0, 1/4, 1/2, 1 cut the
 //! tail to 1 % and the error to 0.505 ulp, at 10 % more time: the Euler angles, the
 //! user of this, are within 1.3 eps either way, against scipy's 2.5.)
 //!
@@ -94,14 +95,12 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let t_lo = ((-t).mul_add(den, num) + num_lo - t * den_lo) * inv;
     // atan t = t + t³ P(t²); atan(t + t_lo) adds t_lo (1 − t²).
     let u = t * t;
-    // Estrin's scheme: four FMAs deep where Horner's is eleven (the loop is bound by
-    // latency).
-    let (u2, u4) = (u * u, (u * u) * (u * u));
+    // Pairs of terms in u, then Horner's rule in u²: six FMAs deep where Horner's is
+    // eleven, with one extra product where Estrin's scheme needs three (the loop is
+    // bound by its count of operations more than by their latency: 6.5 -> 6.2 ns).
+    let u2 = u * u;
     let e = |k: usize| P[k + 1].mul_add(u, P[k]);
-    let p0 = e(2).mul_add(u2, e(0));
-    let p1 = e(6).mul_add(u2, e(4));
-    let p2 = e(10).mul_add(u2, e(8));
-    let p = p2.mul_add(u4 * u4, p1.mul_add(u4, p0));
+    let p = [8, 6, 4, 2, 0].into_iter().fold(e(10), |p, k| p.mul_add(u2, e(k)));
     let tail = (t * u).mul_add(p, (-t_lo).mul_add(u, t_lo));
     let (c_hi, c_lo) = if high { FRAC_PI_4 } else { (0.0, 0.0) };
     // |atan2| = K + s (atan c + atan t): K, s by octant.
@@ -117,7 +116,10 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let flip = if swap != neg_x { SIGN } else { 0 };
     let neg = |v: f64| f64::from_bits(v.to_bits() ^ flip);
     let h1 = k_hi + neg(c_hi); // exact, by the split of the constants
-    let (h, e) = two_sum(h1, neg(t));
+    // |h1| is 0 or at least π/4 > |t|: Fast2Sum is exact (and three operations fewer
+    // than TwoSum).
+    let h = h1 + neg(t);
+    let e = neg(t) - (h - h1);
     let lo = e + (k_lo + neg(c_lo + tail));
     f64::from_bits((h + lo).to_bits() | (y.to_bits() & SIGN))
 }
