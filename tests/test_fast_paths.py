@@ -508,3 +508,81 @@ def test_single_as_matrix_built_by_the_extension_is_the_batch_result(dt):
     np.testing.assert_array_equal(r.as_matrix(), rk.Rotation.from_quat(q[:1]).as_matrix()[0])
     with pytest.raises(TypeError):
         _rk._matrix1(np.zeros(3))
+
+
+@pytest.mark.parametrize("dt", [np.float64, np.float32])
+@pytest.mark.parametrize("made", ["from_quat", "product"])
+def test_single_readers_in_c_are_the_batch_results(dt, made):
+    """as_quat, as_matrix, as_rotvec, apply, slerp and Quaternion.conj take a single
+    rotation (an array row, or a product's inline row) in C; each must give, bit for
+    bit, the general path's result on a batch of one, and hand every call with options
+    to the Python method."""
+    q = unit_quats(3, 41, dt)
+    if made == "from_quat":
+        a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
+        A, B = rk.Rotation.from_quat(q[:1]), rk.Rotation.from_quat(q[1:2])
+    else:
+        c = rk.Rotation.from_quat(q[2])
+        a, b = rk.Rotation.from_quat(q[0]) * c, rk.Rotation.from_quat(q[1]) * c
+        C = rk.Rotation.from_quat(q[2:3])
+        A, B = rk.Rotation.from_quat(q[:1]) * C, rk.Rotation.from_quat(q[1:2]) * C
+    v = np.array([0.3, -1.2, 2.5], dt)
+    same = np.testing.assert_array_equal
+    same(a.as_quat(), A.as_quat()[0])
+    assert a.as_quat().dtype == dt and a.as_quat() is not a.as_quat()
+    same(a.as_matrix(), A.as_matrix()[0])
+    assert a.as_matrix().shape == (3, 3) and a.as_matrix().dtype == dt
+    same(a.as_rotvec(), A.as_rotvec()[0])
+    same(a.apply(v), A.apply(v[None])[0])
+    same(a.slerp(b, 0.3).as_quat(), A.slerp(B, 0.3).as_quat()[0])
+    # Options and keywords go to the Python methods.
+    same(a.as_quat(True, scalar_first=True), A.as_quat(canonical=True, scalar_first=True)[0])
+    same(a.as_quat(canonical=False), A.as_quat()[0])
+    same(a.as_rotvec(degrees=True), A.as_rotvec(degrees=True)[0])
+    same(a.apply(v, inverse=True), A.apply(v[None], True)[0])
+    same(a.apply(vectors=v), A.apply(v[None])[0])
+    out = np.empty((3, 3), dt)
+    assert a.as_matrix(out=out) is out
+    same(out, A.as_matrix()[0])
+    same(a.slerp(b, np.float64(0.3)).as_quat(), A.slerp(B, 0.3).as_quat()[0])
+    same(a.slerp(b, t=0.3).as_quat(), A.slerp(B, 0.3).as_quat()[0])
+    assert a.slerp(b, [0.0, 1.0]).as_quat().shape == (2, 4)
+    same(a.apply(v.astype(np.float64 if dt == np.float32 else np.float32)), A.apply(v[None].astype(np.float64 if dt == np.float32 else np.float32))[0])
+    # Bad input: the Python methods' errors.
+    with pytest.raises(ValueError, match="vectors"):
+        a.apply(np.array([np.nan, 0, 0], dt))
+    with pytest.raises(ValueError):
+        a.apply(np.zeros(4, dt))
+    with pytest.raises(TypeError):
+        a.slerp(q[1], 0.3)
+    with pytest.raises(ValueError):
+        a.slerp(b, float("nan"))
+    with pytest.raises(TypeError):
+        a.as_quat(1, 2, 3)
+    with pytest.raises(TypeError):
+        rk.Rotation.as_quat(3.0)
+    P = rk.Quaternion.from_wxyz(q[0] * 3)
+    same(P.conj().wxyz, rk.Quaternion.from_wxyz(q[:1] * 3).conj().wxyz[0])
+    same(P.conjugate().wxyz, P.conj().wxyz)
+    Pb = rk.Quaternion.from_wxyz(q[:1] * 3)
+    same((P * P).conj().wxyz, (Pb * Pb).conj().wxyz[0])  # of an inline product
+
+
+def test_c_methods_keep_their_documented_signatures_and_docs():
+    import inspect
+
+    for cls, name, params in [
+        (rk.Rotation, "as_quat", ["self", "canonical", "scalar_first"]),
+        (rk.Rotation, "as_matrix", ["self", "out"]),
+        (rk.Rotation, "as_rotvec", ["self", "degrees"]),
+        (rk.Rotation, "apply", ["self", "vectors", "inverse", "out"]),
+        (rk.Rotation, "slerp", ["self", "other", "t"]),
+        (rk.Rotation, "inv", ["self"]),
+        (rk.Rotation, "__mul__", ["self", "other"]),
+        (rk.Quaternion, "conj", ["self"]),
+        (rk.Quaternion, "conjugate", ["self"]),
+        (rk.Quaternion, "__mul__", ["self", "other"]),
+    ]:
+        fn = getattr(cls, name)
+        assert list(inspect.signature(fn).parameters) == params, name
+        assert fn.__doc__ and len(fn.__doc__) > 20, name

@@ -174,6 +174,8 @@ class Quaternion(_rk._QuaternionBase):
 
     # ------------------------------------------------------------------ operators
     def __mul__(self, other):
+        """The Hamilton product ``self * other`` (``ij = k``), or a real scalar multiple;
+        broadcasting."""
         # Replaced below the class by a C method that takes one quaternion each itself
         # and calls this for everything else.
         if type(other) is Quaternion:
@@ -386,4 +388,7 @@ Quaternion.j = _wrap(np.array([0.0, 0.0, 1.0, 0.0]))
 Quaternion.k = _wrap(np.array([0.0, 0.0, 0.0, 1.0]))
 
 
-_rk._install_method(Quaternion, "__mul__", "quaternion_mul", Quaternion.__mul__, np.ndarray)
+# Single-quaternion products and conjugates as C methods (see rotation.py).
+_rk._install_method(Quaternion, "__mul__", "quaternion_mul", Quaternion.__mul__, np.ndarray, "($self, other, /)")
+_rk._install_method(Quaternion, "conj", "quaternion_conj", Quaternion.conj, np.ndarray, "($self, /)")
+_rk._install_method(Quaternion, "conjugate", "quaternion_conj", Quaternion.conj, np.ndarray, "($self, /)")

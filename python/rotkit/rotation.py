@@ -578,8 +578,21 @@ class Rotation(_rk._RotationBase):
 _py_from_quat, _py_from_rotvec = Rotation.from_quat, Rotation.from_rotvec
 _py_from_matrix, _py_from_euler = Rotation.from_matrix, Rotation.from_euler
 _rk._register_fast(Rotation, np.ndarray, _py_from_quat, _py_from_rotvec, _py_from_matrix, _py_from_euler)
-_rk._install_method(Rotation, "__mul__", "rotation_mul", Rotation.__mul__, np.ndarray)
-_rk._install_method(Rotation, "inv", "rotation_inv", Rotation.inv, np.ndarray)
+# The single-rotation cases of these methods run as C methods of the class
+# (crates/rotkit-python/src/methods.rs): no Python frame, and a product's row held
+# inline. Every other call goes to the Python method above, passed as the fallback,
+# whose docstring the C method takes.
+for _name, _which, _sig in (
+    ("__mul__", "rotation_mul", "($self, other, /)"),
+    ("inv", "rotation_inv", "($self, /)"),
+    ("as_quat", "rotation_as_quat", "($self, /, canonical=False, *, scalar_first=False)"),
+    ("as_matrix", "rotation_as_matrix", "($self, /, out=None)"),
+    ("as_rotvec", "rotation_as_rotvec", "($self, /, degrees=False)"),
+    ("apply", "rotation_apply", "($self, /, vectors, inverse=False, out=None)"),
+    ("slerp", "rotation_slerp", "($self, /, other, t)"),
+):
+    _rk._install_method(Rotation, _name, _which, getattr(Rotation, _name), np.ndarray, _sig)
+del _name, _which, _sig
 Rotation.from_quat = staticmethod(_rk._from_quat)
 Rotation.from_rotvec = staticmethod(_rk._from_rotvec)
 Rotation.from_matrix = staticmethod(_rk._from_matrix)

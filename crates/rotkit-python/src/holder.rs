@@ -14,7 +14,7 @@
 //! Python subclasses' `__init__` fills them).
 
 use crate::marshal::Float;
-use numpy::{PyArray1, PyArrayMethods};
+use numpy::PyArrayMethods;
 use pyo3::ffi;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -37,11 +37,25 @@ const EMPTY: u32 = 0;
 const F64: u32 = 1;
 const F32: u32 = 2;
 
-/// One stored row: what the single-operand methods compute with.
+/// One row of `K` numbers of either float type: a stored rotation (`K = 4`), or a
+/// vector handed to a single-operand method.
 #[derive(Clone, Copy)]
-pub enum Row {
-    F32([f32; 4]),
-    F64([f64; 4]),
+pub enum Vals<const K: usize> {
+    F32([f32; K]),
+    F64([f64; K]),
+}
+/// One stored row: what the single-operand methods compute with.
+pub type Row = Vals<4>;
+
+impl<const K: usize> From<[f32; K]> for Vals<K> {
+    fn from(v: [f32; K]) -> Self {
+        Vals::F32(v)
+    }
+}
+impl<const K: usize> From<[f64; K]> for Vals<K> {
+    fn from(v: [f64; K]) -> Self {
+        Vals::F64(v)
+    }
 }
 
 static ROTATION_BASE: PyOnceLock<Py<PyType>> = PyOnceLock::new();
@@ -54,16 +68,10 @@ unsafe fn holder(obj: *mut ffi::PyObject) -> *mut Holder {
 /// The array of an instance whose value is inline, made from the row. Only reached
 /// from [`get`] with the GIL held.
 fn materialize(py: Python<'_>, row: [f64; 4], kind: u32) -> Bound<'_, PyAny> {
-    fn fresh<'py, T: Float>(py: Python<'py>, row: [T; 4]) -> Bound<'py, PyAny> {
-        // SAFETY: a fresh C-contiguous (4,) array, filled entirely before it is exposed.
-        let out = unsafe { PyArray1::<T>::new(py, [4], false) };
-        unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous").copy_from_slice(&row);
-        out.into_any()
-    }
     if kind == F32 {
-        fresh::<f32>(py, row.map(|x| x as f32))
+        fresh_array::<f32, 4>(py, row.map(|x| x as f32))
     } else {
-        fresh::<f64>(py, row)
+        fresh_array::<f64, 4>(py, row)
     }
 }
 
@@ -245,8 +253,6 @@ pub fn with_row<'py>(cls: &Bound<'py, PyType>, row: Row) -> PyResult<Bound<'py, 
 /// look up NumPy's type and compare dtypes by casting rules (most of a single
 /// product's cost).
 pub fn single_row(cls: &Bound<'_, PyType>, ndarray: &Bound<'_, PyType>, obj: &Bound<'_, PyAny>) -> Option<Row> {
-    use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
-    use numpy::{PyArrayDescrMethods, PyUntypedArray, PyUntypedArrayMethods};
     if !obj.get_type().is(cls) {
         return None;
     }
@@ -264,7 +270,17 @@ pub fn single_row(cls: &Bound<'_, PyType>, ndarray: &Bound<'_, PyType>, obj: &Bo
         };
     }
     // SAFETY: a live reference held by `obj`, borrowed while `obj` is alive.
-    let a = unsafe { Bound::from_borrowed_ptr(obj.py(), arr) };
+    one_array::<4>(ndarray, &unsafe { Bound::from_borrowed_ptr(obj.py(), arr) })
+}
+
+/// The `K` numbers of `a` when it is exactly a `numpy.ndarray` of shape `(K,)`, native
+/// float32 or float64, C-contiguous and aligned; `None` otherwise.
+///
+/// Read through the array's fields rather than rust-numpy's checked casts, which look
+/// up NumPy's type and compare dtypes by casting rules (most of a single product's cost).
+pub fn one_array<const K: usize>(ndarray: &Bound<'_, PyType>, a: &Bound<'_, PyAny>) -> Option<Vals<K>> {
+    use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
+    use numpy::{PyArrayDescrMethods, PyUntypedArray, PyUntypedArrayMethods};
     if !a.get_type().is(ndarray) {
         return None;
     }
@@ -273,21 +289,31 @@ pub fn single_row(cls: &Bound<'_, PyType>, ndarray: &Bound<'_, PyType>, obj: &Bo
     // SAFETY: a live array object; its fields are read with the GIL held.
     let flags = unsafe { (*a.as_array_ptr()).fields.flags };
     let want = NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED;
-    if a.ndim() != 1 || a.shape()[0] != 4 || flags & want != want {
+    if a.ndim() != 1 || a.shape()[0] != K || flags & want != want {
         return None;
     }
     let dt = a.dtype();
     if dt.is_native_byteorder() != Some(true) {
         return None;
     }
-    // SAFETY: four contiguous, aligned elements of the type `type_num` names, copied at
+    // SAFETY: K contiguous, aligned elements of the type `type_num` names, copied at
     // once with the GIL held, so nothing writes them meanwhile.
     let data = unsafe { (*a.as_array_ptr()).fields.data };
     match dt.num() {
-        n if n == NPY_TYPES::NPY_FLOAT as i32 => Some(Row::F32(unsafe { *data.cast::<[f32; 4]>() })),
-        n if n == NPY_TYPES::NPY_DOUBLE as i32 => Some(Row::F64(unsafe { *data.cast::<[f64; 4]>() })),
+        n if n == NPY_TYPES::NPY_FLOAT as i32 => Some(Vals::F32(unsafe { *data.cast::<[f32; K]>() })),
+        n if n == NPY_TYPES::NPY_DOUBLE as i32 => Some(Vals::F64(unsafe { *data.cast::<[f64; K]>() })),
         _ => None,
     }
+}
+
+/// A fresh 1-D array holding `row`, or a `(3, 3)` one when `matrix` (`K = 9`).
+pub fn fresh_array<'py, T: Float, const K: usize>(py: Python<'py>, row: [T; K]) -> Bound<'py, PyAny> {
+    use numpy::PyArrayDyn;
+    let shape: &[usize] = if K == 9 { &[3, 3] } else { &[K] };
+    // SAFETY: a fresh C-contiguous array of K elements, filled entirely before it is exposed.
+    let out = unsafe { PyArrayDyn::<T>::new(py, shape, false) };
+    unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous").copy_from_slice(&row);
+    out.into_any()
 }
 
 /// Whether `cls` is a subclass of one of the bases.

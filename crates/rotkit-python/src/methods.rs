@@ -1,5 +1,6 @@
-//! `Rotation.__mul__`, `Rotation.inv` and `Quaternion.__mul__` as C methods of the
-//! Python classes, for the single-operand calls of control loops.
+//! The single-rotation cases of `Rotation.__mul__`, `inv`, `as_quat`, `as_matrix`,
+//! `as_rotvec`, `apply` and `slerp`, and of `Quaternion.__mul__` and `conj`, as C
+//! methods of the Python classes, for the single-operand calls of control loops.
 //!
 //! #5 asks for `R1 * R2` and `R.inv()` in at most 0.5 µs and a quaternion product in
 //! at most 1 µs. Written in Python, each costs a Python frame for the method, a call
@@ -7,20 +8,25 @@
 //! any arithmetic. So `_install_method` puts a *method descriptor* in the class (what
 //! `list.append` is: `PyDescr_NewMethod` of a `PyMethodDef`, in the stable ABI). The
 //! interpreter calls it directly with `self`, from the `*` operator's slot or from a
-//! method call, with no frame and no argument tuple.
+//! method call, with no frame and no argument tuple (`METH_O`, `METH_NOARGS`, or
+//! `METH_FASTCALL | METH_KEYWORDS`).
 //!
-//! Each method takes its common case, two operands of exactly the class holding one
-//! row each (inline, or a `(4,)` float32 or float64 array), straight to the batch
-//! kernel the general path uses on one row, so the result is the same bit for bit
-//! (`tests/test_fast_paths.py`). The result keeps its row inline ([`crate::holder`]):
-//! no NumPy array is made until Python code reads it. Measured with `timeit` here:
-//! `R1 * R2` 1.15 -> 0.47 µs as a method descriptor, 0.23 µs with the inline row;
-//! `R.inv()` 0.81 -> 0.14 µs; `Quaternion` `p * q` 1.12 -> 0.21 µs.
-//! Everything else (batches, mixed dtypes, subclasses, foreign operands and their
-//! `NotImplemented`) goes, unchanged, to the Python implementation registered with the
-//! method, which keeps every error message in one place.
+//! Each method takes its common case, operands of exactly the class holding one row
+//! each (inline, or a `(4,)` float32 or float64 array), no options, straight to the
+//! batch kernel the general path uses on one row, so the result is the same bit for
+//! bit (`tests/test_fast_paths.py`). Results that are rotations keep their row inline
+//! ([`crate::holder`]): no NumPy array is made until Python code reads it. Everything
+//! else (batches, options and keywords, mixed dtypes, subclasses, foreign operands and
+//! their `NotImplemented`, bad input and its messages) goes, unchanged, to the Python
+//! method registered as the fallback, which keeps every error message in one place.
+//!
+//! Measured with `timeit` here (before -> after): `R1 * R2` 1.15 -> 0.23 µs, `R.inv()`
+//! 0.81 -> 0.14, `Quaternion` `p * q` 1.12 -> 0.21, `as_quat()` 0.55 -> 0.28,
+//! `as_rotvec()` 0.73 -> 0.35, `slerp(b, 0.3)` 1.35 -> 0.39. The storage's `_quat`
+//! is a getset descriptor, which 3.11 does not specialize as it does a `__slots__`
+//! member: a read from Python costs 0.05 µs where it cost 0.02.
 
-use crate::holder::{single_row, with_row, Row};
+use crate::holder::{fresh_array, single_row, with_row, Row};
 use pyo3::ffi;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -149,44 +155,247 @@ unsafe extern "C" fn quaternion_mul(slf: *mut ffi::PyObject, other: *mut ffi::Py
     })
 }
 
-/// Installs `which` (`"rotation_mul"`, `"rotation_inv"` or `"quaternion_mul"`) as the
-/// method `name` of `cls`, falling back on `fallback(self[, other])` for every case it
-/// does not take itself (once per method: a second call raises).
+/// The arguments of a vectorcall method: positional `args[..nargs]`, then the values of
+/// the keywords named in `kwnames` (a tuple, or null).
+struct Call {
+    args: *const *mut ffi::PyObject,
+    nargs: usize,
+    kwnames: *mut ffi::PyObject,
+}
+
+impl Call {
+    /// No keywords (the only calls the fast paths take).
+    fn no_keywords(&self) -> bool {
+        // SAFETY: a non-null `kwnames` is a tuple (the vectorcall protocol).
+        self.kwnames.is_null() || unsafe { ffi::PyTuple_Size(self.kwnames) } == 0
+    }
+
+    /// Positional argument `i < nargs`, borrowed.
+    fn arg<'py>(&self, py: Python<'py>, i: usize) -> Bound<'py, PyAny> {
+        // SAFETY: `i < nargs`, and the caller keeps the arguments alive for the call.
+        unsafe { Bound::from_borrowed_ptr(py, *self.args.add(i)) }
+    }
+
+    /// `fallback(slf, *args, **kwargs)`: the Python implementation, for every call the
+    /// method does not take itself.
+    fn fallback<'py>(&self, py: Python<'py>, fallback: &Py<PyAny>, slf: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        use pyo3::types::{PyDict, PyTuple};
+        let pos: Vec<_> = std::iter::once(slf).chain((0..self.nargs).map(|i| self.arg(py, i))).collect();
+        let args = PyTuple::new(py, pos)?;
+        if self.no_keywords() {
+            return fallback.bind(py).call1(args);
+        }
+        // SAFETY: `kwnames` is a tuple of strings, and its values follow the positionals.
+        let names = unsafe { Bound::from_borrowed_ptr(py, self.kwnames) }.cast_into::<PyTuple>()?;
+        let kw = PyDict::new(py);
+        for (j, k) in names.iter().enumerate() {
+            kw.set_item(k, self.arg(py, self.nargs + j))?;
+        }
+        fallback.bind(py).call(args, Some(&kw))
+    }
+}
+
+/// The body of a vectorcall method `which`: its fast path, or the fallback.
+type Body = for<'py> fn(Python<'py>, &Installed, Bound<'py, PyAny>, &Call) -> PyResult<Bound<'py, PyAny>>;
+
+/// One fast-call method: `slf`, the vectorcall arguments, and the body of `cell`'s method.
+unsafe fn fast_call(
+    slf: *mut ffi::PyObject,
+    args: *const *mut ffi::PyObject,
+    nargs: ffi::Py_ssize_t,
+    kwnames: *mut ffi::PyObject,
+    cell: &'static PyOnceLock<Installed>,
+    body: Body,
+) -> *mut ffi::PyObject {
+    trampoline(|py| {
+        // SAFETY: the interpreter hands us a borrowed `self` and its argument vector.
+        let a = unsafe { Bound::from_borrowed_ptr(py, slf) };
+        let call = Call { args, nargs: nargs.max(0) as usize, kwnames };
+        body(py, installed(py, cell)?, a, &call)
+    })
+}
+
+macro_rules! fast_method {
+    ($name:ident, $cell:ident, $body:expr) => {
+        static $cell: PyOnceLock<Installed> = PyOnceLock::new();
+        unsafe extern "C" fn $name(
+            slf: *mut ffi::PyObject,
+            args: *const *mut ffi::PyObject,
+            nargs: ffi::Py_ssize_t,
+            kwnames: *mut ffi::PyObject,
+        ) -> *mut ffi::PyObject {
+            // SAFETY: called by the interpreter as a METH_FASTCALL | METH_KEYWORDS method.
+            unsafe { fast_call(slf, args, nargs, kwnames, &$cell, $body) }
+        }
+    };
+}
+
+/// `k` on one row, in the row's own float type.
+macro_rules! on_row {
+    ($row:expr, |$q:ident: [$t:ident]| $e:expr) => {
+        match $row {
+            Row::F32($q) => {
+                type $t = f32;
+                $e
+            }
+            Row::F64($q) => {
+                type $t = f64;
+                $e
+            }
+        }
+    };
+}
+
+// `R.as_quat()`: a copy of the row.
+fast_method!(rotation_as_quat, ROTATION_AS_QUAT, |py, inst, a, call| {
+    if call.nargs == 0 && call.no_keywords() {
+        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
+            return Ok(on_row!(r, |q: [T]| fresh_array::<T, 4>(py, q)));
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+// `R.as_matrix()`: the (3, 3) matrix of one rotation.
+fast_method!(rotation_as_matrix, ROTATION_AS_MATRIX, |py, inst, a, call| {
+    if call.nargs == 0 && call.no_keywords() {
+        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
+            return Ok(on_row!(r, |q: [T]| {
+                let mut m = [[0.0 as T; 9]];
+                rotkit::batch::so3::to_matrix(&[q], &mut m);
+                fresh_array::<T, 9>(py, m[0])
+            }));
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+// `R.as_rotvec()`: the rotation vector of one rotation.
+fast_method!(rotation_as_rotvec, ROTATION_AS_ROTVEC, |py, inst, a, call| {
+    if call.nargs == 0 && call.no_keywords() {
+        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
+            return Ok(on_row!(r, |q: [T]| {
+                let mut v = [[0.0 as T; 3]];
+                rotkit::batch::so3::to_rotvec(&[q], &mut v);
+                fresh_array::<T, 3>(py, v[0])
+            }));
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+// `R.apply(v)`: one rotation, one `(3,)` vector of the same dtype. A vector the kernel
+// rejects (not finite) goes to the Python path, which raises its documented error.
+fast_method!(rotation_apply, ROTATION_APPLY, |py, inst, a, call| {
+    if call.nargs == 1 && call.no_keywords() {
+        let nd = inst.ndarray.bind(py);
+        if let (Some(r), Some(v)) = (single_row(inst.cls.bind(py), nd, &a), crate::holder::one_array::<3>(nd, &call.arg(py, 0))) {
+            use crate::holder::Vals;
+            let mut o64 = [[0.0f64; 3]];
+            let mut o32 = [[0.0f32; 3]];
+            match (r, v) {
+                (Row::F32(q), Vals::F32(v)) if rotkit::batch::so3::apply(&[q], &[v], false, &mut o32).is_ok() => {
+                    return Ok(fresh_array::<f32, 3>(py, o32[0]));
+                }
+                (Row::F64(q), Vals::F64(v)) if rotkit::batch::so3::apply(&[q], &[v], false, &mut o64).is_ok() => {
+                    return Ok(fresh_array::<f64, 3>(py, o64[0]));
+                }
+                _ => {}
+            }
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+// `R.slerp(other, t)`: two single rotations of the same dtype and a finite Python float.
+fast_method!(rotation_slerp, ROTATION_SLERP, |py, inst, a, call| {
+    if call.nargs == 2 && call.no_keywords() {
+        let (b, t) = (call.arg(py, 0), call.arg(py, 1));
+        if let (Some((qa, qb)), Ok(t)) = (rows(py, inst, &a, &b), t.cast_exact::<pyo3::types::PyFloat>()) {
+            let t = t.value();
+            if t.is_finite() {
+                use rotkit::batch::so3::slerp;
+                let r = match (qa, qb) {
+                    (Row::F32(x), Row::F32(y)) => {
+                        let mut o = [[0.0f32; 4]];
+                        slerp(&[x], &[y], &[t as f32], &mut o);
+                        Some(Row::F32(o[0]))
+                    }
+                    (Row::F64(x), Row::F64(y)) => {
+                        let mut o = [[0.0f64; 4]];
+                        slerp(&[x], &[y], &[t], &mut o);
+                        Some(Row::F64(o[0]))
+                    }
+                    _ => None,
+                };
+                if let Some(r) = r {
+                    return with_row(inst.cls.bind(py), r);
+                }
+            }
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+// `Q.conj()`: the conjugate of one quaternion.
+fast_method!(quaternion_conj, QUATERNION_CONJ, |py, inst, a, call| {
+    if call.nargs == 0 && call.no_keywords() {
+        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
+            let c = on_row!(r, |q: [T]| {
+                let mut o = [[0.0 as T; 4]];
+                rotkit::batch::quat::conj_wxyz(&[q], &mut o);
+                Row::from(o[0])
+            });
+            return with_row(inst.cls.bind(py), c);
+        }
+    }
+    call.fallback(py, &inst.fallback, a)
+});
+
+/// Installs the C method `which` as the method `name` of `cls` (a subclass of a
+/// storage base), falling back on `fallback(self, ...)`, the Python implementation, for
+/// every call it does not take itself. `signature` is the text signature, as
+/// `($self, other, /)`; the docstring is the fallback's. A method may be installed
+/// under several names of the same class (aliases).
 #[pyfunction]
-fn _install_method(py: Python<'_>, cls: &Bound<'_, PyType>, name: &str, which: &str, fallback: Py<PyAny>, ndarray: Py<PyType>) -> PyResult<()> {
-    let (cell, meth, flags, doc): (_, ffi::PyCFunction, _, &str) = match which {
-        "rotation_mul" => (
-            &ROTATION_MUL,
-            rotation_mul,
-            ffi::METH_O,
-            "($self, other, /)\n--\n\nComposition: ``(p * q).apply(v) == p.apply(q.apply(v))``.",
-        ),
-        "rotation_inv" => (&ROTATION_INV, rotation_inv, ffi::METH_NOARGS, "($self, /)\n--\n\nThe inverse rotations."),
-        "quaternion_mul" => (
-            &QUATERNION_MUL,
-            quaternion_mul,
-            ffi::METH_O,
-            "($self, other, /)\n--\n\nThe Hamilton product ``self * other`` (or a real scalar multiple), broadcasting.",
-        ),
+fn _install_method(
+    py: Python<'_>,
+    cls: &Bound<'_, PyType>,
+    name: &str,
+    which: &str,
+    fallback: Py<PyAny>,
+    ndarray: Py<PyType>,
+    signature: &str,
+) -> PyResult<()> {
+    use ffi::PyMethodDefPointer as M;
+    let fast = ffi::METH_FASTCALL | ffi::METH_KEYWORDS;
+    let (cell, meth, flags): (&'static PyOnceLock<Installed>, M, _) = match which {
+        "rotation_mul" => (&ROTATION_MUL, M { PyCFunction: rotation_mul }, ffi::METH_O),
+        "rotation_inv" => (&ROTATION_INV, M { PyCFunction: rotation_inv }, ffi::METH_NOARGS),
+        "quaternion_mul" => (&QUATERNION_MUL, M { PyCFunction: quaternion_mul }, ffi::METH_O),
+        "rotation_as_quat" => (&ROTATION_AS_QUAT, M { PyCFunctionFastWithKeywords: rotation_as_quat }, fast),
+        "rotation_as_matrix" => (&ROTATION_AS_MATRIX, M { PyCFunctionFastWithKeywords: rotation_as_matrix }, fast),
+        "rotation_as_rotvec" => (&ROTATION_AS_ROTVEC, M { PyCFunctionFastWithKeywords: rotation_as_rotvec }, fast),
+        "rotation_apply" => (&ROTATION_APPLY, M { PyCFunctionFastWithKeywords: rotation_apply }, fast),
+        "rotation_slerp" => (&ROTATION_SLERP, M { PyCFunctionFastWithKeywords: rotation_slerp }, fast),
+        "quaternion_conj" => (&QUATERNION_CONJ, M { PyCFunctionFastWithKeywords: quaternion_conj }, fast),
         _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("which: unknown method {which:?}"))),
     };
     if !crate::holder::is_holder(cls) {
         return Err(pyo3::exceptions::PyTypeError::new_err("cls must subclass _RotationBase or _QuaternionBase"));
     }
-    if cell.get(py).is_some() {
-        return Err(pyo3::exceptions::PyRuntimeError::new_err(format!("{which} is already installed")));
+    if let Some(done) = cell.get(py) {
+        if !done.cls.bind(py).is(cls) {
+            return Err(pyo3::exceptions::PyRuntimeError::new_err(format!("{which} is already installed in another class")));
+        }
     }
-    let c = |s: String| std::ffi::CString::new(s).map_err(|_| pyo3::exceptions::PyValueError::new_err("name: no NUL bytes"));
+    let doc: Option<String> = fallback.bind(py).getattr("__doc__")?.extract()?;
+    let c = |s: String| std::ffi::CString::new(s).map_err(|_| pyo3::exceptions::PyValueError::new_err("name, signature and doc: no NUL bytes"));
     // The doc starts with the name and the signature: `__text_signature__`.
-    let (cname, cdoc) = (c(name.to_string())?, c(format!("{name}{doc}"))?);
+    let (cname, cdoc) = (c(name.to_string())?, c(format!("{name}{signature}\n--\n\n{}", doc.unwrap_or_default()))?);
     // The definition must outlive the descriptor, which the class keeps for the life of
     // the process: leaked once per method.
-    let def = Box::leak(Box::new(ffi::PyMethodDef {
-        ml_name: cname.into_raw(),
-        ml_meth: ffi::PyMethodDefPointer { PyCFunction: meth },
-        ml_flags: flags,
-        ml_doc: cdoc.into_raw(),
-    }));
+    let def = Box::leak(Box::new(ffi::PyMethodDef { ml_name: cname.into_raw(), ml_meth: meth, ml_flags: flags, ml_doc: cdoc.into_raw() }));
     // SAFETY: `cls` is a live type and `def` a valid definition that is never freed.
     let descr = unsafe { Bound::from_owned_ptr_or_err(py, ffi::PyDescr_NewMethod(cls.as_type_ptr(), def))? };
     let _ = cell.set(py, Installed { cls: cls.clone().unbind(), fallback, ndarray });

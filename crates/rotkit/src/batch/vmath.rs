@@ -64,14 +64,6 @@ const FRAC_PI_2: (f64, f64) = (1.5707963267950618, -1.6513995372426591e-13);
 const PI: (f64, f64) = (3.1415926535901235, -3.3027990744853183e-13);
 const SIGN: u64 = 1 << 63;
 
-/// `(s, e)` with `s = fl(a + b)` and `s + e = a + b` exactly (Knuth's TwoSum).
-#[inline(always)]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
 /// `atan2(y, x)` in [−π, π], within 0.7 ulp, for `max(|x|, |y|)` zero or in
 /// [2⁻¹⁰²², 1e300]. See the module notes.
 #[inline(always)]
