@@ -90,8 +90,9 @@ def so2_align_vectors(a: Arr[F], b: Arr[F], weights: Optional[Arr[F]]) -> Tuple[
 #       other call to the Python implementations registered above.
 #   _RotationBase, _QuaternionBase: the compiled base classes of Rotation and
 #       Quaternion, holding `_quat` / `_q` (an array, or one row inline).
-#   _install_method(cls, name, which, fallback, ndarray): puts the C method `which`
-#       (rotation_mul, rotation_inv, quaternion_mul) in cls as `name`; it takes two
-#       single (4,) operands of exactly cls itself and calls fallback otherwise.
+#   _install_method(cls, name, which, fallback, ndarray, signature): puts the C
+#       method `which` (rotation_mul, _inv, _as_quat, _as_matrix, _as_rotvec, _apply,
+#       _slerp; quaternion_mul, _conj) in cls as `name`; it takes single operands of
+#       exactly cls itself and calls fallback(self, ...) otherwise.
 #   _matrix1(q): (4,) -> (3, 3).   _atan2(yx): (n, 2) rows [y, x] -> (n, 1), the
 #       kernels' own atan2 (for tests/test_vmath.py).
