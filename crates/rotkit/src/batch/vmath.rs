@@ -219,9 +219,11 @@ fn horner<const N: usize>(c: &[f64; N], u: f64) -> f64 {
 /// - The vector part is `fma(v, s_hi/2, v s_lo/2)`: each component is rounded once,
 ///   and the small product `v s_lo` adds an error of order 2⁻⁵⁸.
 ///
-/// Measured against mpmath on 3000 vectors per set (`tests/test_rotvec_kernel.py`
-/// checks it): at most 0.68 eps per component for θ uniform in [0, π] and 0.87 within
-/// 1e-3 of π, where the libm form `sin(θ/2)/θ · v` (scipy's) reaches 1.07 and 1.33.
+/// Measured per component (docs/accuracy.md): at most 0.58 eps (mpmath, 300 vectors)
+/// and 0.91 eps (80-bit reference, 10⁵ vectors) for θ uniform in [0, π], 0.73 and 1.02
+/// within 1e-3 of π, where the libm form `sin(θ/2)/θ · v` (scipy's) reaches 1.1 and 1.3,
+/// 0.93 and 1.46. `tests/test_rotvec_kernel.py` holds it to 0.8 and 1.0 eps against
+/// mpmath and to no worse than scipy on the same vectors.
 #[inline(always)]
 pub fn rotvec_quat(v: [f64; 3]) -> ([f64; 4], bool) {
     let [x, y, z] = v;
