@@ -306,7 +306,7 @@ pub fn one_array<const K: usize>(ndarray: &Bound<'_, PyType>, a: &Bound<'_, PyAn
     }
 }
 
-/// A fresh 1-D array holding `row`, or a `(3, 3)` one when `matrix` (`K = 9`).
+/// A fresh array holding `row`: shape `(K,)`, or `(3, 3)` for `K = 9` (a matrix).
 pub fn fresh_array<'py, T: Float, const K: usize>(py: Python<'py>, row: [T; K]) -> Bound<'py, PyAny> {
     use numpy::PyArrayDyn;
     let shape: &[usize] = if K == 9 { &[3, 3] } else { &[K] };
