@@ -189,10 +189,7 @@ fn _matrix1<'py>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, 
         }
         let mut m = [[T::zero(); 9]];
         rotkit::batch::so3::to_matrix(&[[v[0], v[1], v[2], v[3]]], &mut m);
-        // SAFETY: a fresh C-contiguous (3, 3) array, filled entirely before it is exposed.
-        let out = unsafe { PyArray2::<T>::new(py, [3, 3], false) };
-        unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous").copy_from_slice(&m[0]);
-        Ok(out.into_any())
+        Ok(crate::holder::fresh_array::<T, 9>(py, m[0]))
     }
     if is_f32(q) {
         imp::<f32>(py, q)

@@ -8,8 +8,7 @@
 //! any arithmetic. So `_install_method` puts a *method descriptor* in the class (what
 //! `list.append` is: `PyDescr_NewMethod` of a `PyMethodDef`, in the stable ABI). The
 //! interpreter calls it directly with `self`, from the `*` operator's slot or from a
-//! method call, with no frame and no argument tuple (`METH_O`, `METH_NOARGS`, or
-//! `METH_FASTCALL | METH_KEYWORDS`).
+//! method call, with no frame and no argument tuple (`METH_FASTCALL | METH_KEYWORDS`).
 //!
 //! Each method takes its common case, operands of exactly the class holding one row
 //! each (inline, or a `(4,)` float32 or float64 array), no options, straight to the
@@ -26,7 +25,8 @@
 //! is a getset descriptor, which 3.11 does not specialize as it does a `__slots__`
 //! member: a read from Python costs 0.05 µs where it cost 0.02.
 
-use crate::holder::{fresh_array, single_row, with_row, Row};
+use crate::holder::{fresh_array, one_array, single_row, with_row, Row, Vals};
+use crate::marshal::Float;
 use pyo3::ffi;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -38,10 +38,6 @@ struct Installed {
     fallback: Py<PyAny>,
     ndarray: Py<PyType>,
 }
-
-static ROTATION_MUL: PyOnceLock<Installed> = PyOnceLock::new();
-static ROTATION_INV: PyOnceLock<Installed> = PyOnceLock::new();
-static QUATERNION_MUL: PyOnceLock<Installed> = PyOnceLock::new();
 
 /// Runs a method body with the GIL held (the interpreter called us), turning an error
 /// into a raised exception and a panic into `PanicException`: nothing unwinds into C.
@@ -69,90 +65,6 @@ fn trampoline(body: impl FnOnce(Python<'_>) -> PyResult<Bound<'_, PyAny>>) -> *m
 
 fn installed<'a>(py: Python<'_>, cell: &'a PyOnceLock<Installed>) -> PyResult<&'a Installed> {
     cell.get(py).ok_or_else(|| pyo3::exceptions::PyRuntimeError::new_err("rotkit: method called before it was installed"))
-}
-
-/// A batch kernel of two row slices into a third.
-type Binary<T> = fn(&[[T; 4]], &[[T; 4]], &mut [[T; 4]]);
-
-/// `f32k` or `f64k` on one row pair of the same dtype; `None` when the dtypes differ.
-fn pair(
-    a: Row,
-    b: Row,
-    f32k: Binary<f32>,
-    f64k: Binary<f64>,
-) -> Option<Row> {
-    match (a, b) {
-        (Row::F32(a), Row::F32(b)) => {
-            let mut o = [[0.0f32; 4]];
-            f32k(&[a], &[b], &mut o);
-            Some(Row::F32(o[0]))
-        }
-        (Row::F64(a), Row::F64(b)) => {
-            let mut o = [[0.0f64; 4]];
-            f64k(&[a], &[b], &mut o);
-            Some(Row::F64(o[0]))
-        }
-        _ => None,
-    }
-}
-
-/// The single rows of `a` and `b`, when both are exactly the installed class and hold one.
-fn rows(py: Python<'_>, inst: &Installed, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> Option<(Row, Row)> {
-    let (cls, nd) = (inst.cls.bind(py), inst.ndarray.bind(py));
-    Some((single_row(cls, nd, a)?, single_row(cls, nd, b)?))
-}
-
-unsafe extern "C" fn rotation_mul(slf: *mut ffi::PyObject, other: *mut ffi::PyObject) -> *mut ffi::PyObject {
-    trampoline(|py| {
-        // SAFETY: the interpreter hands us borrowed references to live objects.
-        let (a, b) = unsafe { (Bound::from_borrowed_ptr(py, slf), Bound::from_borrowed_ptr(py, other)) };
-        let inst = installed(py, &ROTATION_MUL)?;
-        if let Some((qa, qb)) = rows(py, inst, &a, &b) {
-            use rotkit::batch::so3::compose;
-            if let Some(r) = pair(qa, qb, compose::<f32>, compose::<f64>) {
-                return with_row(inst.cls.bind(py), r);
-            }
-        }
-        inst.fallback.bind(py).call1((a, b))
-    })
-}
-
-unsafe extern "C" fn rotation_inv(slf: *mut ffi::PyObject, _unused: *mut ffi::PyObject) -> *mut ffi::PyObject {
-    trampoline(|py| {
-        // SAFETY: as in `rotation_mul`.
-        let a = unsafe { Bound::from_borrowed_ptr(py, slf) };
-        let inst = installed(py, &ROTATION_INV)?;
-        use rotkit::batch::so3::inverse;
-        let r = match single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
-            Some(Row::F32(q)) => {
-                let mut o = [[0.0f32; 4]];
-                inverse(&[q], &mut o);
-                Row::F32(o[0])
-            }
-            Some(Row::F64(q)) => {
-                let mut o = [[0.0f64; 4]];
-                inverse(&[q], &mut o);
-                Row::F64(o[0])
-            }
-            None => return inst.fallback.bind(py).call1((a,)),
-        };
-        with_row(inst.cls.bind(py), r)
-    })
-}
-
-unsafe extern "C" fn quaternion_mul(slf: *mut ffi::PyObject, other: *mut ffi::PyObject) -> *mut ffi::PyObject {
-    trampoline(|py| {
-        // SAFETY: as in `rotation_mul`.
-        let (a, b) = unsafe { (Bound::from_borrowed_ptr(py, slf), Bound::from_borrowed_ptr(py, other)) };
-        let inst = installed(py, &QUATERNION_MUL)?;
-        if let Some((qa, qb)) = rows(py, inst, &a, &b) {
-            use rotkit::batch::quat::mul_wxyz;
-            if let Some(r) = pair(qa, qb, mul_wxyz::<f32>, mul_wxyz::<f64>) {
-                return with_row(inst.cls.bind(py), r);
-            }
-        }
-        inst.fallback.bind(py).call1((a, b))
-    })
 }
 
 /// The arguments of a vectorcall method: positional `args[..nargs]`, then the values of
@@ -230,7 +142,7 @@ macro_rules! fast_method {
     };
 }
 
-/// `k` on one row, in the row's own float type.
+/// `e` on one row, in the row's own float type `[$t]`.
 macro_rules! on_row {
     ($row:expr, |$q:ident: [$t:ident]| $e:expr) => {
         match $row {
@@ -246,42 +158,95 @@ macro_rules! on_row {
     };
 }
 
-// `R.as_quat()`: a copy of the row.
-fast_method!(rotation_as_quat, ROTATION_AS_QUAT, |py, inst, a, call| {
-    if call.nargs == 0 && call.no_keywords() {
-        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
-            return Ok(on_row!(r, |q: [T]| fresh_array::<T, 4>(py, q)));
+/// A batch kernel run on one row: `k(&[a], out)`, returning `out[0]`.
+fn one<T: Float, const I: usize, const O: usize>(k: impl FnOnce(&[[T; I]], &mut [[T; O]]), a: [T; I]) -> [T; O] {
+    let mut o = [[T::zero(); O]];
+    k(&[a], &mut o);
+    o[0]
+}
+
+/// A two-operand batch kernel run on one row each.
+fn one2<T: Float, const A: usize, const B: usize, const O: usize>(k: impl FnOnce(&[[T; A]], &[[T; B]], &mut [[T; O]]), a: [T; A], b: [T; B]) -> [T; O] {
+    one(|a, o| k(a, &[b], o), a)
+}
+
+/// Both rows in the same float type, as `[$t]`: `Some(e)`, else `None`.
+macro_rules! on_pair {
+    ($a:expr, $b:expr, |$x:ident, $y:ident: [$t:ident]| $e:expr) => {
+        match ($a, $b) {
+            (Vals::F32($x), Vals::F32($y)) => {
+                type $t = f32;
+                Some($e)
+            }
+            (Vals::F64($x), Vals::F64($y)) => {
+                type $t = f64;
+                Some($e)
+            }
+            _ => None,
         }
+    };
+}
+
+/// The single rows of `a` and `b`, when both are exactly the installed class and hold one.
+fn rows(py: Python<'_>, inst: &Installed, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> Option<(Row, Row)> {
+    let (cls, nd) = (inst.cls.bind(py), inst.ndarray.bind(py));
+    Some((single_row(cls, nd, a)?, single_row(cls, nd, b)?))
+}
+
+/// The row of `a` for a call with no arguments: the only call the readers take themselves.
+fn plain_row(py: Python<'_>, inst: &Installed, a: &Bound<'_, PyAny>, call: &Call) -> Option<Row> {
+    if call.nargs == 0 && call.no_keywords() {
+        single_row(inst.cls.bind(py), inst.ndarray.bind(py), a)
+    } else {
+        None
     }
-    call.fallback(py, &inst.fallback, a)
+}
+
+/// The product `a * b` of two single operands by the batch kernel `k`, as a new
+/// instance; else the fallback.
+macro_rules! product {
+    ($k:ident) => {
+        |py, inst, a, call| {
+            if call.nargs == 1 && call.no_keywords() {
+                let b = call.arg(py, 0);
+                if let Some(r) = rows(py, inst, &a, &b).and_then(|(x, y)| on_pair!(x, y, |x, y: [T]| Row::from(one2($k::<T>, x, y)))) {
+                    return with_row(inst.cls.bind(py), r);
+                }
+            }
+            call.fallback(py, &inst.fallback, a)
+        }
+    };
+}
+
+use rotkit::batch::quat::{conj_wxyz, mul_wxyz};
+use rotkit::batch::so3::{compose, inverse, to_matrix, to_rotvec};
+
+// `R1 * R2` and `p * q`.
+fast_method!(rotation_mul, ROTATION_MUL, product!(compose));
+fast_method!(quaternion_mul, QUATERNION_MUL, product!(mul_wxyz));
+
+// `R.inv()` and `Q.conj()`: a new instance.
+fast_method!(rotation_inv, ROTATION_INV, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+    Some(r) => with_row(inst.cls.bind(py), on_row!(r, |q: [T]| Row::from(one(inverse::<T>, q)))),
+    None => call.fallback(py, &inst.fallback, a),
+});
+fast_method!(quaternion_conj, QUATERNION_CONJ, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+    Some(r) => with_row(inst.cls.bind(py), on_row!(r, |q: [T]| Row::from(one(conj_wxyz::<T>, q)))),
+    None => call.fallback(py, &inst.fallback, a),
 });
 
-// `R.as_matrix()`: the (3, 3) matrix of one rotation.
-fast_method!(rotation_as_matrix, ROTATION_AS_MATRIX, |py, inst, a, call| {
-    if call.nargs == 0 && call.no_keywords() {
-        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
-            return Ok(on_row!(r, |q: [T]| {
-                let mut m = [[0.0 as T; 9]];
-                rotkit::batch::so3::to_matrix(&[q], &mut m);
-                fresh_array::<T, 9>(py, m[0])
-            }));
-        }
-    }
-    call.fallback(py, &inst.fallback, a)
+// `R.as_quat()` (a copy of the row), `R.as_matrix()` (3, 3) and `R.as_rotvec()`.
+fast_method!(rotation_as_quat, ROTATION_AS_QUAT, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+    Some(r) => Ok(on_row!(r, |q: [T]| fresh_array::<T, 4>(py, q))),
+    None => call.fallback(py, &inst.fallback, a),
 });
-
-// `R.as_rotvec()`: the rotation vector of one rotation.
-fast_method!(rotation_as_rotvec, ROTATION_AS_ROTVEC, |py, inst, a, call| {
-    if call.nargs == 0 && call.no_keywords() {
-        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
-            return Ok(on_row!(r, |q: [T]| {
-                let mut v = [[0.0 as T; 3]];
-                rotkit::batch::so3::to_rotvec(&[q], &mut v);
-                fresh_array::<T, 3>(py, v[0])
-            }));
-        }
-    }
-    call.fallback(py, &inst.fallback, a)
+fast_method!(rotation_as_matrix, ROTATION_AS_MATRIX, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+    Some(r) => Ok(on_row!(r, |q: [T]| fresh_array::<T, 9>(py, one(to_matrix::<T>, q)))),
+    None => call.fallback(py, &inst.fallback, a),
+});
+fast_method!(rotation_as_rotvec, ROTATION_AS_ROTVEC, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+    Some(r) => Ok(on_row!(r, |q: [T]| fresh_array::<T, 3>(py, one(to_rotvec::<T>, q)))),
+    None => call.fallback(py, &inst.fallback, a),
 });
 
 // `R.apply(v)`: one rotation, one `(3,)` vector of the same dtype. A vector the kernel
@@ -289,18 +254,14 @@ fast_method!(rotation_as_rotvec, ROTATION_AS_ROTVEC, |py, inst, a, call| {
 fast_method!(rotation_apply, ROTATION_APPLY, |py, inst, a, call| {
     if call.nargs == 1 && call.no_keywords() {
         let nd = inst.ndarray.bind(py);
-        if let (Some(r), Some(v)) = (single_row(inst.cls.bind(py), nd, &a), crate::holder::one_array::<3>(nd, &call.arg(py, 0))) {
-            use crate::holder::Vals;
-            let mut o64 = [[0.0f64; 3]];
-            let mut o32 = [[0.0f32; 3]];
-            match (r, v) {
-                (Row::F32(q), Vals::F32(v)) if rotkit::batch::so3::apply(&[q], &[v], false, &mut o32).is_ok() => {
-                    return Ok(fresh_array::<f32, 3>(py, o32[0]));
-                }
-                (Row::F64(q), Vals::F64(v)) if rotkit::batch::so3::apply(&[q], &[v], false, &mut o64).is_ok() => {
-                    return Ok(fresh_array::<f64, 3>(py, o64[0]));
-                }
-                _ => {}
+        if let (Some(r), Some(v)) = (single_row(inst.cls.bind(py), nd, &a), one_array::<3>(nd, &call.arg(py, 0))) {
+            let turned = on_pair!(r, v, |q, v: [T]| {
+                let mut ok = false;
+                let w = one2(|q, v, o| ok = rotkit::batch::so3::apply(q, v, false, o).is_ok(), q, v);
+                ok.then(|| fresh_array::<T, 3>(py, w))
+            });
+            if let Some(w) = turned.flatten() {
+                return Ok(w);
             }
         }
     }
@@ -311,42 +272,12 @@ fast_method!(rotation_apply, ROTATION_APPLY, |py, inst, a, call| {
 fast_method!(rotation_slerp, ROTATION_SLERP, |py, inst, a, call| {
     if call.nargs == 2 && call.no_keywords() {
         let (b, t) = (call.arg(py, 0), call.arg(py, 1));
-        if let (Some((qa, qb)), Ok(t)) = (rows(py, inst, &a, &b), t.cast_exact::<pyo3::types::PyFloat>()) {
+        if let (Some((x, y)), Ok(t)) = (rows(py, inst, &a, &b), t.cast_exact::<pyo3::types::PyFloat>()) {
             let t = t.value();
-            if t.is_finite() {
-                use rotkit::batch::so3::slerp;
-                let r = match (qa, qb) {
-                    (Row::F32(x), Row::F32(y)) => {
-                        let mut o = [[0.0f32; 4]];
-                        slerp(&[x], &[y], &[t as f32], &mut o);
-                        Some(Row::F32(o[0]))
-                    }
-                    (Row::F64(x), Row::F64(y)) => {
-                        let mut o = [[0.0f64; 4]];
-                        slerp(&[x], &[y], &[t], &mut o);
-                        Some(Row::F64(o[0]))
-                    }
-                    _ => None,
-                };
-                if let Some(r) = r {
-                    return with_row(inst.cls.bind(py), r);
-                }
+            let r = on_pair!(x, y, |x, y: [T]| Row::from(one2(|x, y, o| rotkit::batch::so3::slerp(x, y, &[t as T], o), x, y)));
+            if let Some(r) = r.filter(|_| t.is_finite()) {
+                return with_row(inst.cls.bind(py), r);
             }
-        }
-    }
-    call.fallback(py, &inst.fallback, a)
-});
-
-// `Q.conj()`: the conjugate of one quaternion.
-fast_method!(quaternion_conj, QUATERNION_CONJ, |py, inst, a, call| {
-    if call.nargs == 0 && call.no_keywords() {
-        if let Some(r) = single_row(inst.cls.bind(py), inst.ndarray.bind(py), &a) {
-            let c = on_row!(r, |q: [T]| {
-                let mut o = [[0.0 as T; 4]];
-                rotkit::batch::quat::conj_wxyz(&[q], &mut o);
-                Row::from(o[0])
-            });
-            return with_row(inst.cls.bind(py), c);
         }
     }
     call.fallback(py, &inst.fallback, a)
@@ -367,18 +298,16 @@ fn _install_method(
     ndarray: Py<PyType>,
     signature: &str,
 ) -> PyResult<()> {
-    use ffi::PyMethodDefPointer as M;
-    let fast = ffi::METH_FASTCALL | ffi::METH_KEYWORDS;
-    let (cell, meth, flags): (&'static PyOnceLock<Installed>, M, _) = match which {
-        "rotation_mul" => (&ROTATION_MUL, M { PyCFunction: rotation_mul }, ffi::METH_O),
-        "rotation_inv" => (&ROTATION_INV, M { PyCFunction: rotation_inv }, ffi::METH_NOARGS),
-        "quaternion_mul" => (&QUATERNION_MUL, M { PyCFunction: quaternion_mul }, ffi::METH_O),
-        "rotation_as_quat" => (&ROTATION_AS_QUAT, M { PyCFunctionFastWithKeywords: rotation_as_quat }, fast),
-        "rotation_as_matrix" => (&ROTATION_AS_MATRIX, M { PyCFunctionFastWithKeywords: rotation_as_matrix }, fast),
-        "rotation_as_rotvec" => (&ROTATION_AS_ROTVEC, M { PyCFunctionFastWithKeywords: rotation_as_rotvec }, fast),
-        "rotation_apply" => (&ROTATION_APPLY, M { PyCFunctionFastWithKeywords: rotation_apply }, fast),
-        "rotation_slerp" => (&ROTATION_SLERP, M { PyCFunctionFastWithKeywords: rotation_slerp }, fast),
-        "quaternion_conj" => (&QUATERNION_CONJ, M { PyCFunctionFastWithKeywords: quaternion_conj }, fast),
+    let (cell, meth): (&'static PyOnceLock<Installed>, ffi::PyCFunctionFastWithKeywords) = match which {
+        "rotation_mul" => (&ROTATION_MUL, rotation_mul),
+        "rotation_inv" => (&ROTATION_INV, rotation_inv),
+        "quaternion_mul" => (&QUATERNION_MUL, quaternion_mul),
+        "rotation_as_quat" => (&ROTATION_AS_QUAT, rotation_as_quat),
+        "rotation_as_matrix" => (&ROTATION_AS_MATRIX, rotation_as_matrix),
+        "rotation_as_rotvec" => (&ROTATION_AS_ROTVEC, rotation_as_rotvec),
+        "rotation_apply" => (&ROTATION_APPLY, rotation_apply),
+        "rotation_slerp" => (&ROTATION_SLERP, rotation_slerp),
+        "quaternion_conj" => (&QUATERNION_CONJ, quaternion_conj),
         _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("which: unknown method {which:?}"))),
     };
     if !crate::holder::is_holder(cls) {
@@ -395,7 +324,7 @@ fn _install_method(
     let (cname, cdoc) = (c(name.to_string())?, c(format!("{name}{signature}\n--\n\n{}", doc.unwrap_or_default()))?);
     // The definition must outlive the descriptor, which the class keeps for the life of
     // the process: leaked once per method.
-    let def = Box::leak(Box::new(ffi::PyMethodDef { ml_name: cname.into_raw(), ml_meth: meth, ml_flags: flags, ml_doc: cdoc.into_raw() }));
+    let def = Box::leak(Box::new(ffi::PyMethodDef { ml_name: cname.into_raw(), ml_meth: ffi::PyMethodDefPointer { PyCFunctionFastWithKeywords: meth }, ml_flags: ffi::METH_FASTCALL | ffi::METH_KEYWORDS, ml_doc: cdoc.into_raw() }));
     // SAFETY: `cls` is a live type and `def` a valid definition that is never freed.
     let descr = unsafe { Bound::from_owned_ptr_or_err(py, ffi::PyDescr_NewMethod(cls.as_type_ptr(), def))? };
     let _ = cell.set(py, Installed { cls: cls.clone().unbind(), fallback, ndarray });
