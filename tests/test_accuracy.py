@@ -99,3 +99,29 @@ def test_accuracy_euler_round_trip_just_off_the_lock(seq):
     stored = r.as_quat()[:, [3, 0, 1, 2]]
     errs = [accuracy.err_quat(back[i], accuracy.m_normalize(accuracy.mpv(stored[i])), accuracy.EPS["f64"]) for i in range(len(q))]
     assert max(errs) <= 4.0, f"{seq}: round trip {max(errs):.3g} eps at middle angles {angles[int(np.argmax(errs)), 1]!r}"
+
+
+@pytest.mark.parametrize("name", ["random", "small angle", "near pi"])
+def test_accuracy_compose_float64_compensated(name):
+    """float64 compose carries the product's rounding errors (so3::compose_compensated):
+    0.62 eps max against mpmath over 3000 pairs per set, where the plain product with a
+    Newton step measured 1.07 and scipy 1.08. Asserted at 0.65 on these 400 pairs per
+    set (compensated 0.53, 0.58, 0.44; the plain product 0.97, 0.69, 0.81), on the AVX2
+    batch kernel, and the broadcast and single products against it bit for bit."""
+    import numpy as np
+
+    import rotkit as rk
+
+    n, eps = 400, accuracy.EPS["f64"]
+    q1 = accuracy.make_sets(n, seed=21)[name]
+    q2 = accuracy.make_sets(n, seed=22)["random"]
+    a, b = rk.Rotation.from_quat(accuracy.to_xyzw(q1)), rk.Rotation.from_quat(accuracy.to_xyzw(q2))
+    # The reference: the exact product of the stored operands (what compose is given).
+    sa, sb = accuracy.wxyz(a.as_quat()), accuracy.wxyz(b.as_quat())
+    ref = [accuracy.m_normalize(accuracy.m_mul(accuracy.mpv(sa[i]), accuracy.mpv(sb[i]))) for i in range(n)]
+    got = accuracy.wxyz((a * b).as_quat())
+    errs = [accuracy.err_quat(got[i], ref[i], eps) for i in range(n)]
+    assert max(errs) <= 0.65, f"compose {name}: {max(errs):.3g} eps at pair {int(np.argmax(errs))}"
+    # Broadcast and single products run other code paths; same formula, same bits.
+    np.testing.assert_array_equal((a[0] * b).as_quat(), (rk.Rotation.concatenate([a[0]] * n) * b).as_quat())
+    np.testing.assert_array_equal((a[3] * b[5]).as_quat(), (a[3:4] * b[5:6]).as_quat()[0])

@@ -477,7 +477,8 @@ def test_single_results_held_inline_read_as_arrays(dt):
     np.testing.assert_array_equal(copy.deepcopy(a * b).as_quat(), want)
     np.testing.assert_array_equal(copy.copy(a * b).as_quat(), want)
     np.testing.assert_array_equal(rk.Rotation.concatenate([a * b, a * b]).as_quat(), [want, want])
-    np.testing.assert_array_equal((a * b).as_matrix(), rk.Rotation.from_quat(want).as_matrix())
+    batch = rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:])
+    np.testing.assert_array_equal((a * b).as_matrix(), batch.as_matrix()[0])
     i = a.inv()
     np.testing.assert_array_equal(i.as_quat(), rk.Rotation.from_quat(q[:1]).inv().as_quat()[0])
     # Storing a new array replaces an inline value.

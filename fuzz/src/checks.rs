@@ -469,3 +469,32 @@ pub fn check_batch_f32(data: &[u8]) {
         }
     }
 }
+
+/// The float64 compose kernel (`rotkit::batch::so3::compose`, AVX2 where the CPU has it)
+/// on up to 11 rows made unit by `from_quat`: equal lengths, and either side broadcast
+/// from length 1, each equal bit for bit to the core's `UnitQuaternion * UnitQuaternion`
+/// (the compensated product) on every row, and unit within 4 eps.
+pub fn check_batch_f64(data: &[u8]) {
+    use rotkit::batch::so3;
+    let mut r = Reader::new(data);
+    let n = 1 + (r.byte() % 11) as usize;
+    let raw: Vec<[f64; 4]> = (0..n).map(|_| arr(&mut r)).collect();
+    let mut q = vec![[0.0f64; 4]; n];
+    if so3::from_quat(&raw, false, &mut q).is_err() {
+        return;
+    }
+    let b: Vec<[f64; 4]> = q.iter().rev().copied().collect();
+    let unit = |a: &[f64; 4]| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a));
+    let core = |a: &[f64; 4], b: &[f64; 4]| (unit(a) * unit(b)).quaternion().to_xyzw();
+    let mut out = vec![[0.0f64; 4]; n];
+    so3::compose(&q, &b, &mut out);
+    for i in 0..n {
+        assert_eq!(out[i], core(&q[i], &b[i]), "compose row {i}: {:?} * {:?}", q[i], b[i]);
+        let e = unit_err(&out[i]);
+        assert!(e <= 4.0, "compose row {i}: {:?} -> |norm - 1| = {e} eps", out[i]);
+    }
+    so3::compose(&q[..1], &b, &mut out);
+    assert!((0..n).all(|i| out[i] == core(&q[0], &b[i])), "compose broadcast a: {:?} * {b:?}", q[0]);
+    so3::compose(&q, &b[..1], &mut out);
+    assert!((0..n).all(|i| out[i] == core(&q[i], &b[0])), "compose broadcast b: {q:?} * {:?}", b[0]);
+}

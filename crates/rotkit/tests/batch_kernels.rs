@@ -122,6 +122,16 @@ macro_rules! batch_laws {
             let ut = cross(u, t);
             st(core::array::from_fn(|i| k.mul_add(w.mul_add(t[i], ut[i]), v[i])))
         }
+        /// One composition by the element formula: float64 the compensated product of
+        /// `UnitQuaternion * UnitQuaternion`; float32 (widened) the plain Hamilton product
+        /// and its Newton step.
+        fn compose_element(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
+            if T::eps().widen() > W::eps() {
+                sq(UnitQuaternion::from_near_unit(rot_w(a).quaternion() * rot_w(b).quaternion()))
+            } else {
+                sq(rot_w(a) * rot_w(b))
+            }
+        }
         /// Whether this `T` runs the AVX2 kernels here.
         fn fused() -> bool {
             core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>() && batch::simd_available()
@@ -136,11 +146,17 @@ macro_rules! batch_laws {
                 let mut q = vec![[T::zero(); 4]; n];
                 batch::so3::compose(&a, &b, &mut q);
                 for i in 0..n {
-                    let want = if fused() { compose_fused(&a[i], &b[i]) } else { sq(rot_w(&a[i]) * rot_w(&b[i])) };
+                    let want = if fused() { compose_fused(&a[i], &b[i]) } else { compose_element(&a[i], &b[i]) };
                     assert_eq!(q[i], want, "compose, n = {n}, i = {i}");
                 }
+                // Broadcasting either side (float64 runs its AVX2 kernel here too).
                 batch::so3::compose(&a[..1], &b, &mut q);
-                assert!((0..n).all(|i| q[i] == sq(rot_w(&a[0]) * rot_w(&b[i]))), "compose broadcast, n = {n}");
+                assert!((0..n).all(|i| q[i] == compose_element(&a[0], &b[i])), "compose broadcast a, n = {n}");
+                batch::so3::compose(&a, &b[..1], &mut q);
+                assert!((0..n).all(|i| q[i] == compose_element(&a[i], &b[0])), "compose broadcast b, n = {n}");
+                let mut q1 = [[T::zero(); 4]];
+                batch::so3::compose(&a[..1], &b[..1], &mut q1);
+                assert_eq!(q1[0], compose_element(&a[0], &b[0]), "compose of one pair");
                 let mut w = vec![[T::zero(); 3]; n];
                 batch::so3::apply(&a, &v, false, &mut w).unwrap();
                 for i in 0..n {

@@ -154,3 +154,9 @@ fn fuzz_like_batch_f32() {
     // input decode as f32 here).
     run(11, 80, true, check_batch_f32, check_batch_f32);
 }
+
+#[test]
+fn fuzz_like_batch_f64() {
+    // The first byte sets the row count; f32-shaped inputs decode as f64 bit patterns too.
+    run(12, 80, true, check_batch_f64, check_batch_f64);
+}

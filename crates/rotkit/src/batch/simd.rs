@@ -1,4 +1,5 @@
-//! AVX2 + FMA builds of the float32 compose and apply kernels.
+//! AVX2 + FMA builds of the float32 compose and apply kernels, and of the compensated
+//! float64 compose (at the end of the file).
 //!
 //! float32 rotations are computed in f64 and rounded once, like every other kernel
 //! (see [`Real::Wide`](crate::Real::Wide)), which makes a float32 result correctly
@@ -282,4 +283,120 @@ pub(super) unsafe fn atan2_loop(y: &[f64], x: &[f64], out: &mut [f64]) {
 #[target_feature(enable = "avx2,fma")]
 pub(super) unsafe fn rotvec_loop<T: crate::Real<Wide = f64>>(out: &mut [[T; 4]], v: &[[T; 3]]) -> bool {
     super::so3::rotvec_serial::<T>(out, v)
+}
+
+// ------------------------------------------------------------------ float64 compose
+
+type Q64 = [f64; 4];
+
+/// Four float64 quaternions `[x, y, z, w]`, one register per component: the 4×4
+/// transpose by 128-bit loads, inserts and in-lane unpacks (on Zen 1 a cross-lane
+/// `vperm2f128` costs eight µops, an insert two).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load_q64(q: &[Q64; 4]) -> Q4 {
+    let p = q.as_ptr().cast::<f64>();
+    // Rows r and r + 2, components k and k + 1: [r.k, r.k+1, (r+2).k, (r+2).k+1].
+    let (xy02, xy13) = (_mm256_set_m128d(_mm_loadu_pd(p.add(8)), _mm_loadu_pd(p)), _mm256_set_m128d(_mm_loadu_pd(p.add(12)), _mm_loadu_pd(p.add(4))));
+    let (zw02, zw13) = (_mm256_set_m128d(_mm_loadu_pd(p.add(10)), _mm_loadu_pd(p.add(2))), _mm256_set_m128d(_mm_loadu_pd(p.add(14)), _mm_loadu_pd(p.add(6))));
+    Q4 {
+        x: _mm256_unpacklo_pd(xy02, xy13),
+        y: _mm256_unpackhi_pd(xy02, xy13),
+        z: _mm256_unpacklo_pd(zw02, zw13),
+        w: _mm256_unpackhi_pd(zw02, zw13),
+    }
+}
+
+/// The inverse of [`load_q64`].
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_q64(out: &mut [Q64; 4], q: Q4) {
+    let p = out.as_mut_ptr().cast::<f64>();
+    store_pairs(p, q.x, q.y);
+    store_pairs(p.add(2), q.z, q.w);
+}
+/// Components `k, k + 1` (at `p`) of four rows from their registers `lo`, `hi`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_pairs(p: *mut f64, lo: __m256d, hi: __m256d) {
+    let (even, odd) = (_mm256_unpacklo_pd(lo, hi), _mm256_unpackhi_pd(lo, hi));
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(even));
+    _mm_storeu_pd(p.add(8), _mm256_extractf128_pd::<1>(even));
+    _mm_storeu_pd(p.add(4), _mm256_castpd256_pd128(odd));
+    _mm_storeu_pd(p.add(12), _mm256_extractf128_pd::<1>(odd));
+}
+
+/// One float64 quaternion in every lane.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn splat_q64(q: &Q64) -> Q4 {
+    Q4 { x: _mm256_set1_pd(q[0]), y: _mm256_set1_pd(q[1]), z: _mm256_set1_pd(q[2]), w: _mm256_set1_pd(q[3]) }
+}
+
+/// `dot4` of `so3::compose_compensated`, lane-wise: `(x₀y₀ + x₁y₁) + (x₂y₂ + x₃y₃)`
+/// as `hi + lo`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn dot4(x: [__m256d; 4], y: [__m256d; 4]) -> (__m256d, __m256d) {
+    let (add, sub) = (_mm256_add_pd, _mm256_sub_pd);
+    let (h1, h3) = (_mm256_mul_pd(x[1], y[1]), _mm256_mul_pd(x[3], y[3]));
+    let (l1, l3) = (fms(x[1], y[1], h1), fms(x[3], y[3], h3));
+    let (a, b) = (fma(x[0], y[0], h1), fma(x[2], y[2], h3));
+    let s = add(a, b);
+    let bb = sub(s, a);
+    let e = add(sub(a, sub(s, bb)), sub(b, bb));
+    (s, add(e, add(l1, l3)))
+}
+
+/// `hi + (hi t + lo)`: a component `hi + lo` scaled by `1 + t`, rounded once.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn round_dd((hi, lo): (__m256d, __m256d), t: __m256d) -> __m256d {
+    _mm256_add_pd(hi, fma(hi, t, lo))
+}
+
+/// `out[i] = a[i] b[i]` for float64 rotations, each operand of the output's length or
+/// of length 1: `UnitQuaternion::mul` (`so3::compose_compensated`), the same operations
+/// in the same order in each lane, so every element equals the scalar formula bit for
+/// bit (`tests/batch_kernels.rs`). The last elements are padded to a block.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub unsafe fn compose_f64(a: &[Q64], b: &[Q64], out: &mut [Q64]) {
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn one(p: Q4, q: Q4) -> Q4 {
+        let sign = _mm256_set1_pd(-0.0);
+        let (a, b, c, d) = (p.w, p.x, p.y, p.z);
+        let (e, f, g, h) = (q.w, q.x, q.y, q.z);
+        let (nb, nc, nd) = (_mm256_xor_pd(b, sign), _mm256_xor_pd(c, sign), _mm256_xor_pd(d, sign));
+        let w = dot4([a, nb, nc, nd], [e, f, g, h]);
+        let x = dot4([b, a, c, nd], [e, f, h, g]);
+        let y = dot4([c, a, d, nb], [e, g, f, h]);
+        let z = dot4([d, a, b, nc], [e, h, g, f]);
+        let n2m1 = fma(x.0, x.0, fma(y.0, y.0, fma(z.0, z.0, fms(w.0, w.0, _mm256_set1_pd(1.0)))));
+        let hl = fma(x.0, x.1, fma(y.0, y.1, fma(z.0, z.1, _mm256_mul_pd(w.0, w.1))));
+        let t = _mm256_mul_pd(_mm256_set1_pd(-0.5), fma(hl, _mm256_set1_pd(2.0), n2m1));
+        Q4 { x: round_dd(x, t), y: round_dd(y, t), z: round_dd(z, t), w: round_dd(w, t) }
+    }
+    let n = out.len();
+    assert!((a.len() == n || a.len() == 1) && (b.len() == n || b.len() == 1), "simd: operand lengths do not broadcast");
+    if n == 0 {
+        return;
+    }
+    let (sa, sb) = (a.len() != n || n == 1, b.len() != n || n == 1);
+    let (pa, pb) = (splat_q64(&a[0]), splat_q64(&b[0]));
+    let ld = |s: &[Q64], single: bool, splat: Q4, i: usize| if single { splat } else { load_q64(s[i..i + 4].try_into().unwrap()) };
+    // (Two blocks per step, as the float32 kernel takes, measured no faster here.)
+    let full = n / 4 * 4;
+    for i in (0..full).step_by(4) {
+        store_q64((&mut out[i..i + 4]).try_into().unwrap(), one(ld(a, sa, pa, i), ld(b, sb, pb, i)));
+    }
+    if full < n {
+        let pad = |s: &[Q64], single: bool| -> [Q64; 4] { core::array::from_fn(|k| if single { s[0] } else { s[(full + k).min(n - 1)] }) };
+        let mut o4 = [[0.0; 4]; 4];
+        store_q64(&mut o4, one(load_q64(&pad(a, sa)), load_q64(&pad(b, sb))));
+        out[full..].copy_from_slice(&o4[..n - full]);
+    }
 }

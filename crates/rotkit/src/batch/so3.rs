@@ -100,17 +100,34 @@ pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &m
 
 /// Compositions `a[i] * b[i]` (first `b`, then `a`), broadcasting length 1.
 ///
-/// Widened like the other kernels: the float32 product is computed in f64, made unit
-/// by the product's Newton step and rounded once (half an ulp, as scipy). For equal
-/// lengths of float32 on a CPU with AVX2 this runs four elements per register
-/// ([`super::simd`]): written as a loop of the element formula, the f64 arithmetic on
-/// interleaved float32 rows does not vectorize, and float32 measured slower than float64.
+/// float64 takes the compensated product of `UnitQuaternion * UnitQuaternion`
+/// (0.62 eps max against mpmath, scipy 1.08). Widened like the other kernels, the
+/// float32 product is computed in f64, made unit by the product's Newton step and
+/// rounded once (half an ulp, as scipy). On a CPU with AVX2 both run four elements per
+/// register ([`super::simd`]): float32 for equal lengths, float64 also broadcasting.
+/// Written as a loop of the element formula, the f64 arithmetic on interleaved rows
+/// does not vectorize: float32 measured slower than float64, and the compensated
+/// float64 product 1.6× slower than the plain one.
 pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
     #[cfg(target_arch = "x86_64")]
-    if a.len() == out.len() && b.len() == out.len() && super::simd::available() {
+    if super::simd::available() {
+        let n = out.len();
         if let (Some(a), Some(b), Some(o)) = (as_f32(a), as_f32(b), as_f32_mut(out)) {
-            // SAFETY: the CPU has AVX2 and FMA (checked above).
-            super::zip_chunks(a, b, o, |o, a, b| unsafe { super::simd::compose(a, b, o) });
+            if a.len() == n && b.len() == n {
+                // SAFETY: the CPU has AVX2 and FMA (checked above).
+                super::zip_chunks(a, b, o, |o, a, b| unsafe { super::simd::compose(a, b, o) });
+                return;
+            }
+        }
+        if let (Some(a), Some(b), Some(o)) = (as_f64(a), as_f64(b), as_f64_mut(out)) {
+            // SAFETY (each arm): the CPU has AVX2 and FMA (checked above); the kernel
+            // takes operands of the output's length or of length 1.
+            match (a.len() == n, b.len() == n) {
+                (true, true) => super::zip_chunks(a, b, o, |o, a, b| unsafe { super::simd::compose_f64(a, b, o) }),
+                (false, true) => super::map_chunks(b, o, |o, b| unsafe { super::simd::compose_f64(&a[..1], b, o) }),
+                (true, false) => super::map_chunks(a, o, |o, a| unsafe { super::simd::compose_f64(a, &b[..1], o) }),
+                (false, false) => unsafe { super::simd::compose_f64(&a[..1], &b[..1], o) },
+            }
             return;
         }
     }
@@ -123,16 +140,34 @@ fn as_f32<T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[f32; K]]> {
     // SAFETY: T is f32.
     (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[f32; K]]) })
 }
+/// `s` as float64 rows when `T` is f64.
+#[inline(always)]
+fn as_f64<T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[f64; K]]> {
+    // SAFETY: T is f64.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[f64; K]]) })
+}
+#[inline(always)]
+fn as_f64_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f64; K]]> {
+    // SAFETY: T is f64.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[f64; K]]) })
+}
 #[inline(always)]
 fn as_f32_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f32; K]]> {
     // SAFETY: T is f32.
     (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[f32; K]]) })
 }
 
-/// One composition, as [`compose`] computes it.
+/// One composition, as [`compose`] computes it: float64 by the compensated product of
+/// `UnitQuaternion * UnitQuaternion`; float32 by the plain Hamilton product in f64 and
+/// its Newton step, whose rounding errors (about 1e-16) are far below the float32
+/// rounding that follows.
 #[inline(always)]
 fn compose_one<T: Real>(a: &Q<T>, b: &Q<T>) -> Q<T> {
-    o::<T>(rw(a) * rw(b))
+    if T::eps().widen() > W::<T>::eps() {
+        o::<T>(UnitQuaternion::from_near_unit(rw(a).quaternion() * rw(b).quaternion()))
+    } else {
+        o::<T>(rw(a) * rw(b))
+    }
 }
 
 /// One vector turned, as [`apply`] computes it for equal lengths.

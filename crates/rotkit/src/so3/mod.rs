@@ -162,19 +162,64 @@ impl<T: Real> Mul for UnitQuaternion<T> {
     type Output = Self;
     /// Composition: `(a * b).rotate(v) == a.rotate(b.rotate(v))`.
     ///
-    /// The product is renormalized: each Hamilton product moves the norm by a few ulps,
-    /// and in chains such as `r = r * s * r` that error compounds geometrically
-    /// (regression: scipy's `test_multiplication_stability`).
+    /// Computed as [`compose_compensated`]: the Hamilton product with its rounding
+    /// errors carried, then renormalized, so the result is nearly the correctly rounded
+    /// unit quaternion of the exact product of the operands. The renormalization matters:
+    /// each product moves the norm by a few ulps, and in chains such as `r = r * s * r`
+    /// that error compounds geometrically (regression: scipy's
+    /// `test_multiplication_stability`).
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
-        // The product of unit quaternions has |q|² = 1 + δ with δ of a few ulps; one
-        // Newton step (`from_near_unit`) brings it to 1 − O(δ²). Applied always:
-        // it also removes the common-mode part of the product's rounding, which measured
-        // 1.18 eps max against 2.2 eps when the step was taken only past 8 ulps of drift
-        // (4·10⁵ random pairs against an 80-bit reference; scipy, which divides by the
-        // norm, 1.21).
-        Self::from_near_unit(self.0 * rhs.0)
+        Self(compose_compensated(self.0, rhs.0))
     }
+}
+
+/// `x₀y₀ + x₁y₁ + x₂y₂ + x₃y₃` as an unevaluated sum `hi + lo`: two fused pairs
+/// `x₀y₀ + x₁y₁` and `x₂y₂ + x₃y₃`, joined by Knuth's error-free TwoSum, with the exact
+/// rounding errors of the two unfused products (`fma(x, y, −xy)`) added to `lo`.
+///
+/// Not a full Dot2 (Ogita, Rump and Oishi 2005, which also carries the two fused
+/// roundings at three more TwoSums): against an mpmath reference on 3000 pairs per
+/// input set, composition through this kept 0.62 eps max where Dot2 kept 0.55 and the
+/// plain product 1.07, at 1.6× the plain product's operations where Dot2 takes 2.5×.
+#[inline(always)]
+fn dot4<T: Real>(x: [T; 4], y: [T; 4]) -> (T, T) {
+    let (h1, h3) = (x[1] * y[1], x[3] * y[3]);
+    let (l1, l3) = (x[1].mul_add(y[1], -h1), x[3].mul_add(y[3], -h3));
+    let (a, b) = (x[0].mul_add(y[0], h1), x[2].mul_add(y[2], h3));
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    (s, e + (l1 + l3))
+}
+
+/// The unit quaternion of `p q` for quaternions `p`, `q` unit to a few ulps: what
+/// `UnitQuaternion * UnitQuaternion` computes.
+///
+/// Each component of the Hamilton product (the notes §7.2) is kept as `hi + lo`
+/// ([`dot4`]). The product is then divided by its norm to first order:
+/// `P (1 − δ/2)` with `δ = |P|² − 1`, taken as `|hi|² − 1` by a chain of FMAs plus
+/// `2 hi·lo` (the `O(δ²)` rest is 1e-31), and each component is rounded once as
+/// `hi + (hi (−δ/2) + lo)`. Measured against mpmath (3000 pairs per set, random,
+/// small-angle and near-π operands): 0.62 eps max, where the plain product with a
+/// Newton step gave 1.07 and scipy 1.08. The AVX2 build of the batch kernel
+/// (`batch::simd::compose_f64`) performs these operations in this order, lane-wise.
+#[inline(always)]
+pub fn compose_compensated<T: Real>(p: Quaternion<T>, q: Quaternion<T>) -> Quaternion<T> {
+    let (a, b, c, d) = (p.w, p.x, p.y, p.z);
+    let (e, f, g, h) = (q.w, q.x, q.y, q.z);
+    // w = ae − bf − cg − dh, x = be + af − dg + ch, y = ce + df + ag − bh,
+    // z = de − cf + bg + ah, each as (first pair) + (second pair).
+    let w = dot4([a, -b, -c, -d], [e, f, g, h]);
+    let x = dot4([b, a, c, -d], [e, f, h, g]);
+    let y = dot4([c, a, d, -b], [e, g, f, h]);
+    let z = dot4([d, a, b, -c], [e, h, g, f]);
+    let one = T::one();
+    let n2m1 = x.0.mul_add(x.0, y.0.mul_add(y.0, z.0.mul_add(z.0, w.0.mul_add(w.0, -one))));
+    let hl = x.0.mul_add(x.1, y.0.mul_add(y.1, z.0.mul_add(z.1, w.0 * w.1)));
+    let t = T::c(-0.5) * hl.mul_add(T::c(2.0), n2m1);
+    let r = |(hi, lo): (T, T)| hi + hi.mul_add(t, lo);
+    Quaternion::new(r(w), r(x), r(y), r(z))
 }
 
 /// `M v` for a row-major 3×3 `M`.
