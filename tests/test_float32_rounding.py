@@ -73,12 +73,16 @@ def test_float32_readers_round_once_from_the_quaternion_given():
     """A float32 unit quaternion (unit to its rounding) is the rotation the user means:
     rotkit keeps it as given, so what it reads back is rounded once from that exact
     rotation. Normalizing and storing it again in float32 would move the rotation by up
-    to half an ulp per component, and the matrix would then be off by up to 0.7 ulp."""
+    to half an ulp per component, and the matrix would then be off by up to 0.7 ulp.
+    ``as_quat`` returns the normalized quaternion, rounded once (scipy's value)."""
     q = unit32(20_000, 1)
     r = rk.Rotation.from_quat(q)
-    np.testing.assert_array_equal(r.as_quat(), q)
+    np.testing.assert_array_equal(r._quat, q)
     ok, worst = rounded_once(r.as_matrix().reshape(-1, 9), matrix(q), 1.0)
     assert ok, f"as_matrix {worst:.3g} ulp"
+    ok, worst = rounded_once(r.as_quat(), normalized(q), 1.0)
+    assert ok, f"as_quat {worst:.3g} ulp"
+    assert not np.array_equal(r.as_quat(), q)  # some rows do differ from the input
     # As given, the quaternion is within |q_i| eps/2 of the unit one (rounding's bound).
     eps = np.finfo(np.float32).eps
     assert (np.abs(q.astype(LD) - normalized(q)) <= np.abs(q.astype(LD)) * eps / 2 * (1 + 1e-3)).all()

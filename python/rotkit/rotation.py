@@ -25,10 +25,25 @@ _new = object.__new__
 _matrix1 = _rk._matrix1
 
 
-def _wrap(quat: np.ndarray) -> "Rotation":
+def _wrap(quat: np.ndarray, out=None) -> "Rotation":
     r = _new(Rotation)
     r._quat = quat
+    if out is not None:
+        r._quat_out = out
     return r
+
+
+def _shaped(r: "Rotation", shape: tuple) -> "Rotation":
+    """``r`` with its arrays (the stored quaternions and any ``_quat_out``) reshaped."""
+    return _wrap(r._quat.reshape(shape), None if r._quat_out is None else r._quat_out.reshape(shape))
+
+
+def _outs(rots) -> list | None:
+    """The quaternions ``as_quat`` returns, for each rotation, when any of them keeps a
+    ``_quat_out``; else None (the common case)."""
+    if all(r._quat_out is None for r in rots):
+        return None
+    return [r._quat if r._quat_out is None else r._quat_out for r in rots]
 
 
 def _gimbal(locked: bool, suppress: bool) -> None:
@@ -103,15 +118,21 @@ class Rotation(_rk._RotationBase):
 
     # The quaternions live in `_quat`, an attribute of the compiled base class: an
     # array (..., 4), or one row held inline until first read (crates/rotkit-python/
-    # src/holder.rs).
+    # src/holder.rs). `_quat_out`, also of the base, is None or what `as_quat` returns
+    # instead: `from_quat` stores float32 quaternions that are unit to rounding as
+    # given, so that every reader computes from the exact rotation given, and keeps
+    # their normalized value (scipy's) for `as_quat` where it differs. Indexing,
+    # assignment, concatenation, copies, pickles and `inv` carry it.
     __slots__ = ("__weakref__",)
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
         q = as_real(quat, "quat")
         last_dim(q, 4, "quat", "quaternions")
         if normalize:
-            r = _rk.so3_from_quat(q, bool(scalar_first))
-            self._quat = r if q.ndim <= 2 else r.reshape(q.shape)
+            r = _rk.so3_from_quat(q.reshape(-1, 4) if q.ndim > 2 else q, bool(scalar_first), Rotation)
+            self._quat = r._quat.reshape(q.shape)
+            if r._quat_out is not None:
+                self._quat_out = r._quat_out.reshape(q.shape)
         else:
             q = q[..., [1, 2, 3, 0]] if scalar_first else q
             self._quat = np.array(q, copy=True)
@@ -130,7 +151,7 @@ class Rotation(_rk._RotationBase):
         # class, _rk also builds the Rotation (cheaper than from here).
         if nd <= 2:
             return _rk.so3_from_quat(q, bool(scalar_first), Rotation)
-        return _wrap(_rk.so3_from_quat(q, bool(scalar_first)).reshape(q.shape))
+        return _shaped(_rk.so3_from_quat(q.reshape(-1, 4), bool(scalar_first), Rotation), q.shape)
 
     @staticmethod
     def from_matrix(matrix, *, assume_valid: bool = False) -> "Rotation":
@@ -252,13 +273,18 @@ class Rotation(_rk._RotationBase):
     def concatenate(rotations) -> "Rotation":
         """Join rotations (single or batched) into one batch."""
         if isinstance(rotations, Rotation):
-            return _wrap(np.atleast_2d(rotations._quat).copy())
+            o = rotations._quat_out
+            return _wrap(np.atleast_2d(rotations._quat).copy(), None if o is None else np.atleast_2d(o).copy())
         rots = list(rotations)
         if not all(isinstance(r, Rotation) for r in rots):
             raise TypeError("input must contain Rotation objects only")
         if not rots:
             return _wrap(np.zeros((0, 4)))
-        return _wrap(np.concatenate([np.atleast_2d(r._quat) for r in rots]))
+        outs = _outs(rots)
+        return _wrap(
+            np.concatenate([np.atleast_2d(r._quat) for r in rots]),
+            None if outs is None else np.concatenate([np.atleast_2d(o) for o in outs]),
+        )
 
     @classmethod
     def create_group(cls, group: str, axis: str = "Z") -> "Rotation":
@@ -271,7 +297,7 @@ class Rotation(_rk._RotationBase):
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
         """Unit quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z``).
         ``canonical`` picks ``w >= 0`` (ties broken by the first non-zero of x, y, z)."""
-        q = self._quat
+        q = self._quat if self._quat_out is None else self._quat_out
         if not canonical and not scalar_first:
             return q.copy()
         r = _rk.so3_to_quat(q, bool(canonical), bool(scalar_first))
@@ -336,7 +362,7 @@ class Rotation(_rk._RotationBase):
         """The unit quaternions as a :class:`rotkit.Quaternion` (``w, x, y, z``), for the algebra."""
         from .quaternion import Quaternion
 
-        return Quaternion.from_xyzw(self._quat)
+        return Quaternion.from_xyzw(self._quat if self._quat_out is None else self._quat_out)
 
     # ================================================================== operations
     def apply(self, vectors, inverse: bool = False, out=None) -> np.ndarray:
@@ -383,7 +409,9 @@ class Rotation(_rk._RotationBase):
     def inv(self) -> "Rotation":
         """The inverse rotations."""
         # Replaced below the class by a C method, as __mul__.
-        q = self._quat
+        q, o = self._quat, self._quat_out
+        if o is not None:
+            return _wrap(_rk.so3_inverse(q).reshape(q.shape), _rk.so3_inverse(o).reshape(o.shape))
         if q.ndim <= 2:
             return _rk.so3_inverse(q, Rotation)
         return _wrap(_rk.so3_inverse(q).reshape(q.shape))
@@ -411,6 +439,10 @@ class Rotation(_rk._RotationBase):
         tn = float(t)
         if not np.isfinite(tn):
             raise ValueError(f"the exponent n must be finite, got {tn}")
+        if tn == -1 and q.dtype == self._quat.dtype:
+            return self.inv()
+        if tn == 1 and q.dtype == self._quat.dtype:
+            return self.__copy__()
         if tn == -1:
             return _wrap(_rk.so3_inverse(q).reshape(q.shape))
         if tn == 1:
@@ -520,7 +552,8 @@ class Rotation(_rk._RotationBase):
         if q.ndim == 0 or q.shape[-1] != 4:
             raise IndexError(f"index {indexer!r} does not select whole rotations")
         # A copy, never a view: setting items of the result must not change ``self``.
-        return _wrap(np.array(q, copy=True, order="C"))
+        o = self._quat_out
+        return _wrap(np.array(q, copy=True, order="C"), None if o is None else np.array(o[indexer], copy=True, order="C"))
 
     def __setitem__(self, indexer, value: "Rotation") -> None:
         if self._quat.ndim == 1:
@@ -529,7 +562,13 @@ class Rotation(_rk._RotationBase):
             raise TypeError("value must be a Rotation object")
         if isinstance(indexer, tuple):
             indexer = indexer + (slice(None),)
+        o, vo = self._quat_out, value._quat_out
+        if o is None and vo is not None:
+            o = self._quat.copy()
+        if o is not None:
+            o[indexer] = value._quat if vo is None else vo
         self._quat[indexer] = value._quat
+        self._quat_out = o
 
     def __iter__(self):
         if self._quat.ndim == 1:
@@ -538,17 +577,22 @@ class Rotation(_rk._RotationBase):
             yield self[i]
 
     def __getstate__(self):
-        return (self._quat, self._quat.ndim == 1)
+        if self._quat_out is None:
+            return (self._quat, self._quat.ndim == 1)
+        return (self._quat, self._quat.ndim == 1, self._quat_out)
 
     def __setstate__(self, state):
-        quat, _single = state
+        quat = state[0]
         self._quat = np.array(quat, copy=True)
+        if len(state) > 2 and state[2] is not None:
+            self._quat_out = np.array(state[2], copy=True)
 
     def __copy__(self):
-        return _wrap(self._quat.copy())
+        o = self._quat_out
+        return _wrap(self._quat.copy(), None if o is None else o.copy())
 
     def __deepcopy__(self, memo):
-        return _wrap(self._quat.copy())
+        return self.__copy__()
 
     def __repr__(self) -> str:
         m = f"{self.as_matrix()!r}".splitlines()

@@ -31,6 +31,10 @@ struct Holder {
     /// are kept widened (exactly).
     row: [f64; 4],
     kind: u32,
+    /// What `as_quat` returns in place of the stored quaternions, when they differ
+    /// (`_quat_out`, an array of the same shape), or null. Set by `from_quat` for
+    /// float32 quaternions it stores as given (`so3_from_quat`).
+    out: *mut ffi::PyObject,
 }
 
 const EMPTY: u32 = 0;
@@ -127,6 +131,51 @@ unsafe extern "C" fn set(obj: *mut ffi::PyObject, value: *mut ffi::PyObject, _na
     0
 }
 
+unsafe extern "C" fn get_out(obj: *mut ffi::PyObject, _name: *mut c_void) -> *mut ffi::PyObject {
+    // SAFETY: as in `get`.
+    unsafe {
+        let out = (*holder(obj)).out;
+        let r = if out.is_null() { ffi::Py_None() } else { out };
+        ffi::Py_INCREF(r);
+        r
+    }
+}
+
+unsafe extern "C" fn set_out(obj: *mut ffi::PyObject, value: *mut ffi::PyObject, _name: *mut c_void) -> c_int {
+    // SAFETY: as in `set`; None (or a delete) stores null.
+    unsafe {
+        let h = holder(obj);
+        let old = (*h).out;
+        let new = if value.is_null() || value == ffi::Py_None() { std::ptr::null_mut() } else { value };
+        if !new.is_null() {
+            ffi::Py_INCREF(new);
+        }
+        (*h).out = new;
+        if !old.is_null() {
+            ffi::Py_DECREF(old);
+        }
+    }
+    0
+}
+
+/// Whether `obj` (an instance of a subclass of a base) has a `_quat_out`.
+pub fn has_out(obj: &Bound<'_, PyAny>) -> bool {
+    // SAFETY: callers pass instances whose type they checked is a subclass of a base,
+    // so the layout starts with `Holder`; read with the GIL held.
+    unsafe { !(*holder(obj.as_ptr())).out.is_null() }
+}
+
+/// Sets `_quat_out` of a fresh instance made by [`with_array`].
+pub fn set_out_array(obj: &Bound<'_, PyAny>, value: Bound<'_, PyAny>) {
+    // SAFETY: as in `has_out`; the field of a fresh instance is null, and the store
+    // takes over `value`'s reference.
+    unsafe {
+        let h = holder(obj.as_ptr());
+        debug_assert!((*h).out.is_null());
+        (*h).out = value.into_ptr();
+    }
+}
+
 unsafe extern "C" fn traverse(obj: *mut ffi::PyObject, visit: ffi::visitproc, arg: *mut c_void) -> c_int {
     // SAFETY: the collector calls this on live instances. A heap type's instances
     // visit their type too.
@@ -134,6 +183,12 @@ unsafe extern "C" fn traverse(obj: *mut ffi::PyObject, visit: ffi::visitproc, ar
         let h = holder(obj);
         if !(*h).arr.is_null() {
             let r = visit((*h).arr, arg);
+            if r != 0 {
+                return r;
+            }
+        }
+        if !(*h).out.is_null() {
+            let r = visit((*h).out, arg);
             if r != 0 {
                 return r;
             }
@@ -146,11 +201,15 @@ unsafe extern "C" fn clear(obj: *mut ffi::PyObject) -> c_int {
     // SAFETY: a live instance; the field is nulled before the reference is dropped.
     unsafe {
         let h = holder(obj);
-        let old = (*h).arr;
+        let (old, out) = ((*h).arr, (*h).out);
         (*h).arr = std::ptr::null_mut();
+        (*h).out = std::ptr::null_mut();
         (*h).kind = EMPTY;
         if !old.is_null() {
             ffi::Py_DECREF(old);
+        }
+        if !out.is_null() {
+            ffi::Py_DECREF(out);
         }
     }
     0
@@ -180,6 +239,13 @@ fn make_type(py: Python<'_>, name: &'static std::ffi::CStr, attr: &'static std::
             set: Some(set),
             doc: c"The stored quaternions, an array (..., 4).".as_ptr(),
             closure: attr.as_ptr() as *mut c_void,
+        },
+        ffi::PyGetSetDef {
+            name: c"_quat_out".as_ptr(),
+            get: Some(get_out),
+            set: Some(set_out),
+            doc: c"What as_quat returns in place of the stored quaternions, or None.".as_ptr(),
+            closure: std::ptr::null_mut(),
         },
         ffi::PyGetSetDef { name: std::ptr::null(), get: None, set: None, doc: std::ptr::null(), closure: std::ptr::null_mut() },
     ]));

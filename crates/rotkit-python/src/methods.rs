@@ -25,7 +25,7 @@
 //! is a getset descriptor, which 3.11 does not specialize as it does a `__slots__`
 //! member: a read from Python costs 0.05 µs where it cost 0.02.
 
-use crate::holder::{fresh_array, one_array, single_row, with_row, Row, Vals};
+use crate::holder::{fresh_array, has_out, one_array, single_row, with_row, Row, Vals};
 use crate::marshal::Float;
 use pyo3::ffi;
 use pyo3::prelude::*;
@@ -226,7 +226,9 @@ fast_method!(rotation_mul, ROTATION_MUL, product!(compose));
 fast_method!(quaternion_mul, QUATERNION_MUL, product!(mul_wxyz));
 
 // `R.inv()` and `Q.conj()`: a new instance.
-fast_method!(rotation_inv, ROTATION_INV, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+// A rotation with a `_quat_out` (float32 from_quat) takes the Python methods, which
+// carry it.
+fast_method!(rotation_inv, ROTATION_INV, |py, inst, a, call| match plain_row(py, inst, &a, call).filter(|_| !has_out(&a)) {
     Some(r) => with_row(inst.cls.bind(py), on_row!(r, |q: [T]| Row::from(one(inverse::<T>, q)))),
     None => call.fallback(py, &inst.fallback, a),
 });
@@ -236,7 +238,7 @@ fast_method!(quaternion_conj, QUATERNION_CONJ, |py, inst, a, call| match plain_r
 });
 
 // `R.as_quat()` (a copy of the row), `R.as_matrix()` (3, 3) and `R.as_rotvec()`.
-fast_method!(rotation_as_quat, ROTATION_AS_QUAT, |py, inst, a, call| match plain_row(py, inst, &a, call) {
+fast_method!(rotation_as_quat, ROTATION_AS_QUAT, |py, inst, a, call| match plain_row(py, inst, &a, call).filter(|_| !has_out(&a)) {
     Some(r) => Ok(on_row!(r, |q: [T]| fresh_array::<T, 4>(py, q))),
     None => call.fallback(py, &inst.fallback, a),
 });

@@ -85,14 +85,34 @@ macro_rules! dispatch {
 }
 
 /// Normalizes `(n, 4)` quaternions into rotations stored `[x, y, z, w]`.
+///
+/// Given `cls`, returns the `cls` instance. float32 quaternions that are unit to
+/// rounding are stored as given (`batch::so3::from_quat`); where that differs from the
+/// normalized value, the instance also keeps the normalized quaternions as its
+/// `_quat_out`, which `as_quat` returns (scipy's value: `q/|q|` in f64, rounded).
+/// Without `cls`, only the stored array (float64 callers, which never keep).
 #[pyfunction]
 #[pyo3(signature = (q, scalar_first, cls=None))]
 pub(crate) fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyAny>> {
         try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
     }
-    let r: PyResult<Bound<'py, PyAny>> = dispatch!(q, imp(py, q, scalar_first));
-    rotation(cls, r?)
+    let stored: PyResult<Bound<'py, PyAny>> = dispatch!(q, imp(py, q, scalar_first));
+    let stored = stored?;
+    let Some(cls) = cls else { return Ok(stored) };
+    let obj = rotation(Some(cls), stored.clone())?;
+    if is_f32(q) {
+        // The input was read and checked above; this second pass cannot fail.
+        let normalized = try_unary::<f32, 4, 4>(py, "quat", q, |i, o| k::normalize_quat(i, scalar_first, o))?;
+        let same = {
+            let (a, b) = (stored.cast::<numpy::PyArrayDyn<f32>>()?.readonly(), normalized.cast::<numpy::PyArrayDyn<f32>>()?.readonly());
+            a.as_slice()? == b.as_slice()?
+        };
+        if !same {
+            crate::holder::set_out_array(&obj, normalized.into_any());
+        }
+    }
+    Ok(obj)
 }
 
 /// The stored quaternions, optionally canonical and/or scalar first.

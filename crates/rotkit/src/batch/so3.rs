@@ -68,10 +68,21 @@ fn nv<T: Real>(v: V<W<T>>) -> V<T> {
 /// would inherit that (as_matrix measured 0.71 eps against scipy's 0.25). Stored, it is
 /// made unit to O(eps²) by the Newton step of every float32 read ([`r`]), so a float32
 /// result is computed from the exact rotation given and rounded once, as scipy's (which
-/// keeps float64). `as_quat` returns it as given: within `|qᵢ| eps/2` of the unit
-/// quaternion, the bound of rounding that quaternion. f64 stores the normalized value.
+/// keeps float64). `as_quat` returns [`normalize_quat`] of the input instead (the
+/// bindings keep it beside the stored value when it differs), which is what scipy
+/// returns. f64 stores the normalized value.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    let keep_unit = T::eps().widen() > W::<T>::eps();
+    from_quat_impl(q, scalar_first, T::eps().widen() > W::<T>::eps(), out)
+}
+
+/// `q/|q|` computed in f64 and rounded, for every row: what [`from_quat`] stores for
+/// float64, and what `as_quat` returns for float32 quaternions that `from_quat` keeps
+/// as given. Errors as [`from_quat`].
+pub fn normalize_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
+    from_quat_impl(q, scalar_first, false, out)
+}
+
+fn from_quat_impl<T: Real>(q: &[Q<T>], scalar_first: bool, keep_unit: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
     let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
     try_map(q, out, |a| {
         let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
