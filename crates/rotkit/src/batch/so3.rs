@@ -114,8 +114,9 @@ pub fn to_quat<T: Real>(q: &[Q<T>], canonical: bool, scalar_first: bool, out: &m
 /// float64 takes the compensated product of `UnitQuaternion * UnitQuaternion`
 /// (0.62 eps max against mpmath, scipy 1.08). Widened like the other kernels, the
 /// float32 product is computed in f64, made unit by the product's Newton step and
-/// rounded once (half an ulp, as scipy). On a CPU with AVX2 both run four elements per
-/// register ([`super::simd`]): float32 for equal lengths, float64 also broadcasting.
+/// rounded once (half an ulp, as scipy). On a CPU with AVX2 both run vectorized
+/// ([`super::simd`]): float32 four elements per register for equal lengths, float64 two
+/// per register, also broadcasting.
 /// Written as a loop of the element formula, the f64 arithmetic on interleaved rows
 /// does not vectorize: float32 measured slower than float64, and the compensated
 /// float64 product 1.6× slower than the plain one.

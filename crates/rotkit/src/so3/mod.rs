@@ -214,10 +214,12 @@ pub fn compose_compensated<T: Real>(p: Quaternion<T>, q: Quaternion<T>) -> Quate
     let x = dot4([b, a, c, -d], [e, f, h, g]);
     let y = dot4([c, a, d, -b], [e, g, f, h]);
     let z = dot4([d, a, b, -c], [e, h, g, f]);
-    let one = T::one();
+    let (one, half) = (T::one(), T::c(0.5));
     let n2m1 = x.0.mul_add(x.0, y.0.mul_add(y.0, z.0.mul_add(z.0, w.0.mul_add(w.0, -one))));
-    let hl = x.0.mul_add(x.1, y.0.mul_add(y.1, z.0.mul_add(z.1, w.0 * w.1)));
-    let t = T::c(-0.5) * hl.mul_add(T::c(2.0), n2m1);
+    // hi·lo is a correction of 1e-17: summed as a tree, to shorten the chain (its
+    // rounding is 1e-33). t = −δ/2 = −(n2m1/2 + hi·lo), rounded once.
+    let hl = x.0.mul_add(x.1, y.0 * y.1) + z.0.mul_add(z.1, w.0 * w.1);
+    let t = (-hl) - half * n2m1;
     let r = |(hi, lo): (T, T)| hi + hi.mul_add(t, lo);
     Quaternion::new(r(w), r(x), r(y), r(z))
 }
