@@ -254,12 +254,15 @@ def quat_vs_matrix(min_time, repeat) -> list[str]:
     return [
         "| composition of 10⁶ pairs | ns/elem | arithmetic per element | bytes moved per element |",
         "|---|---|---|---|",
-        f"| quaternions, rotkit `R1 * R2` | {tq.median / BIG * 1e9:.2f} | 16 mul + 12 add | 96 |",
+        f"| quaternions, rotkit `R1 * R2` | {tq.median / BIG * 1e9:.2f} | 16 mul + 12 add (78 operations as rotkit computes it) | 96 |",
         f"| 3×3 matrices, `np.matmul` | {tm.median / BIG * 1e9:.2f} | 27 mul + 18 add | 216 |",
         "",
         f"Matrices / quaternions: **{tm.median / tq.median:.2f}×**. rotkit has no batched 3×3 product kernel, "
         "so the matrix side is NumPy's `matmul` on `(N, 3, 3)` stacks; its loop is not rotkit's, which makes "
-        "this a comparison of representations, not of equally tuned code.",
+        "this a comparison of representations, not of equally tuned code. The Hamilton product takes 16 "
+        "multiplications and 12 additions; rotkit's float64 compose also carries that product's rounding "
+        "errors and renormalizes it (78 operations with FMA, docs/conventions.md), and the matrix product "
+        "is neither compensated nor renormalized.",
     ]
 
 
