@@ -230,8 +230,17 @@ unsafe extern "C" fn dealloc(obj: *mut ffi::PyObject) {
     }
 }
 
-/// Makes the base class `name` whose attribute `attr` is the value.
-fn make_type(py: Python<'_>, name: &'static std::ffi::CStr, attr: &'static std::ffi::CStr, doc: &'static std::ffi::CStr) -> PyResult<Py<PyType>> {
+/// Makes the base class `name` whose attribute `attr` is the value, with `_quat_out`
+/// when `with_out` (the rotation base).
+fn make_type(py: Python<'_>, name: &'static std::ffi::CStr, attr: &'static std::ffi::CStr, doc: &'static std::ffi::CStr, with_out: bool) -> PyResult<Py<PyType>> {
+    let end = ffi::PyGetSetDef { name: std::ptr::null(), get: None, set: None, doc: std::ptr::null(), closure: std::ptr::null_mut() };
+    let out = ffi::PyGetSetDef {
+        name: c"_quat_out".as_ptr(),
+        get: Some(get_out),
+        set: Some(set_out),
+        doc: c"What as_quat returns in place of the stored quaternions, or None.".as_ptr(),
+        closure: std::ptr::null_mut(),
+    };
     let getset = Box::leak(Box::new([
         ffi::PyGetSetDef {
             name: attr.as_ptr(),
@@ -240,14 +249,8 @@ fn make_type(py: Python<'_>, name: &'static std::ffi::CStr, attr: &'static std::
             doc: c"The stored quaternions, an array (..., 4).".as_ptr(),
             closure: attr.as_ptr() as *mut c_void,
         },
-        ffi::PyGetSetDef {
-            name: c"_quat_out".as_ptr(),
-            get: Some(get_out),
-            set: Some(set_out),
-            doc: c"What as_quat returns in place of the stored quaternions, or None.".as_ptr(),
-            closure: std::ptr::null_mut(),
-        },
-        ffi::PyGetSetDef { name: std::ptr::null(), get: None, set: None, doc: std::ptr::null(), closure: std::ptr::null_mut() },
+        if with_out { out } else { end },
+        end,
     ]));
     let slots = Box::leak(Box::new([
         ffi::PyType_Slot { slot: ffi::Py_tp_dealloc, pfunc: dealloc as *mut c_void },
@@ -394,12 +397,14 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         c"rotkit._rotkit._RotationBase",
         c"_quat",
         c"Storage of rotkit.Rotation: its quaternions (x, y, z, w), an array or one row inline.",
+        true,
     )?;
     let q = make_type(
         py,
         c"rotkit._rotkit._QuaternionBase",
         c"_q",
         c"Storage of rotkit.Quaternion: its quaternions (w, x, y, z), an array or one row inline.",
+        false,
     )?;
     m.add("_RotationBase", r.bind(py))?;
     m.add("_QuaternionBase", q.bind(py))?;

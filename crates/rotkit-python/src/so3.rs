@@ -94,23 +94,30 @@ macro_rules! dispatch {
 #[pyfunction]
 #[pyo3(signature = (q, scalar_first, cls=None))]
 pub(crate) fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, sf: bool) -> PyResult<Bound<'py, PyAny>> {
-        try_unary::<T, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, sf, o))
+    if !is_f32(q) {
+        let stored = try_unary::<f64, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, scalar_first, o))?;
+        return rotation(cls, stored.into_any());
     }
-    let stored: PyResult<Bound<'py, PyAny>> = dispatch!(q, imp(py, q, scalar_first));
-    let stored = stored?;
+    // float32: the stored rows and, in the same call, the normalized ones (into a Rust
+    // buffer, which becomes the `_quat_out` array without a copy only if they differ).
+    let mut normalized: Vec<[f32; 4]> = Vec::new();
+    let mut differs = false;
+    let stored = try_unary::<f32, 4, 4>(py, "quat", q, |i, o| {
+        let mut buf = Vec::with_capacity(i.len());
+        differs = k::from_quat_and_normalized(i, scalar_first, o, &mut buf.spare_capacity_mut()[..i.len()])?;
+        // SAFETY: the kernel wrote every one of the first i.len() entries.
+        unsafe { buf.set_len(i.len()) };
+        normalized = buf;
+        Ok(())
+    })?
+    .into_any();
     let Some(cls) = cls else { return Ok(stored) };
     let obj = rotation(Some(cls), stored.clone())?;
-    if is_f32(q) {
-        // The input was read and checked above; this second pass cannot fail.
-        let normalized = try_unary::<f32, 4, 4>(py, "quat", q, |i, o| k::normalize_quat(i, scalar_first, o))?;
-        let same = {
-            let (a, b) = (stored.cast::<numpy::PyArrayDyn<f32>>()?.readonly(), normalized.cast::<numpy::PyArrayDyn<f32>>()?.readonly());
-            a.as_slice()? == b.as_slice()?
-        };
-        if !same {
-            crate::holder::set_out_array(&obj, normalized.into_any());
-        }
+    if differs {
+        use numpy::{IntoPyArray, PyUntypedArrayMethods};
+        let shape = stored.cast::<numpy::PyArrayDyn<f32>>()?.shape().to_vec();
+        let out = normalized.into_flattened().into_pyarray(py).reshape(shape)?;
+        crate::holder::set_out_array(&obj, out.into_any());
     }
     Ok(obj)
 }

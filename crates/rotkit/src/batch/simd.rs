@@ -408,3 +408,12 @@ pub unsafe fn compose_f64(a: &[Q64], b: &[Q64], out: &mut [Q64]) {
         out[n - 1] = o2[0];
     }
 }
+
+/// [`so3::normalized_serial`](super::so3::normalized_serial) compiled for AVX2 + FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn normalized_loop<T: crate::Real>(q: &[[T; 4]], s: &[[T; 4]], n: &mut [core::mem::MaybeUninit<[T; 4]>], scalar_first: bool) -> bool {
+    super::so3::normalized_serial(q, s, n, scalar_first)
+}

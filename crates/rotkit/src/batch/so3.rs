@@ -4,7 +4,7 @@
 //! Each element is widened to `T::Wide` (f64) on load, computed there and rounded
 //! once on store: see [`Real::Wide`]. For f64 that is the identity.
 
-use super::{find_first, map, map_check, try_map, zip_map, zip_map_check};
+use super::{find_first, map, map_check, try_map, zip_chunks, zip_map, zip_map_check};
 use crate::euler::{davenport_to_rotation, diff_prod, rotation_to_davenport_of, sum_prod};
 use crate::so3::mat_vec;
 use crate::{Error, EulerSeq, Quaternion, Real, UnitQuaternion};
@@ -82,17 +82,76 @@ pub fn normalize_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>])
     from_quat_impl(q, scalar_first, false, out)
 }
 
-fn from_quat_impl<T: Real>(q: &[Q<T>], scalar_first: bool, keep_unit: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
-    try_map(q, out, |a| {
-        let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
-        let q = Quaternion::from_xyzw(raw.map(T::widen));
-        q.check("quaternion")?;
-        if keep_unit && num_traits::Float::abs(q.norm2() - W::<T>::c(1.0)) <= band {
-            return Ok(raw);
+/// [`from_quat`] into `out`, and [`normalize_quat`] of the same input into
+/// `normalized` in a second parallel pass that compares the two: returns whether any
+/// row differs (only float32 rows kept as given can). For the bindings, which keep the
+/// normalized rows for `as_quat` only when they differ.
+///
+/// `normalized` may be uninitialized: every entry is written (a zeroed buffer of
+/// 10⁶ rows cost 2 ns per row to clear, as much as the pass).
+pub fn from_quat_and_normalized<T: Real>(
+    q: &[Q<T>],
+    scalar_first: bool,
+    out: &mut [Q<T>],
+    normalized: &mut [core::mem::MaybeUninit<Q<T>>],
+) -> Result<bool, Fail> {
+    from_quat(q, scalar_first, out)?;
+    let differs = AtomicBool::new(false);
+    zip_chunks(q, &*out, normalized, |n, q, s| {
+        #[cfg(target_arch = "x86_64")]
+        let any = if super::simd::available() {
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            unsafe { super::simd::normalized_loop(q, s, n, scalar_first) }
+        } else {
+            normalized_serial(q, s, n, scalar_first)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let any = normalized_serial(q, s, n, scalar_first);
+        if any {
+            differs.store(true, Ordering::Relaxed);
         }
-        Ok(o::<T>(UnitQuaternion::try_new(q)?))
-    })
+    });
+    Ok(differs.into_inner())
+}
+
+/// The second pass of [`from_quat_and_normalized`] over a chunk: whether any row differs.
+/// `inline(always)` so that it takes the features of the function it is compiled into.
+#[inline(always)]
+pub(super) fn normalized_serial<T: Real>(q: &[Q<T>], s: &[Q<T>], n: &mut [core::mem::MaybeUninit<Q<T>>], scalar_first: bool) -> bool {
+    let keep_unit = T::eps().widen() > W::<T>::eps();
+    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
+    let mut any = false;
+    for ((n, q), s) in n.iter_mut().zip(q).zip(s) {
+        // A row further from unit was stored normalized by the first pass. One kept as
+        // given (|q|² = 1 + δ, |δ| ≤ eps) is normalized by two Newton steps in f64 (off
+        // by O(δ⁴), 1e-28, where a square root and a division round to 1e-16): no square
+        // root or division, so the loop vectorizes.
+        let raw = if scalar_first { [q[1], q[2], q[3], q[0]] } else { *q };
+        let u = Quaternion::from_xyzw(raw.map(T::widen));
+        let kept = keep_unit && num_traits::Float::abs(u.norm2() - W::<T>::c(1.0)) <= band;
+        let m = o::<T>(UnitQuaternion::from_near_unit(UnitQuaternion::from_near_unit(u).quaternion()));
+        let v = if kept { m } else { *s };
+        n.write(v);
+        any |= (v[0] != s[0]) | (v[1] != s[1]) | (v[2] != s[2]) | (v[3] != s[3]);
+    }
+    any
+}
+
+fn from_quat_impl<T: Real>(q: &[Q<T>], scalar_first: bool, keep_unit: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
+    try_map(q, out, |a| quat_row(a, scalar_first, keep_unit))
+}
+
+/// One row of [`from_quat`] (`keep_unit`: keep a float32 row that is unit to rounding).
+#[inline(always)]
+fn quat_row<T: Real>(a: &Q<T>, scalar_first: bool, keep_unit: bool) -> Result<Q<T>, Error> {
+    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
+    let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
+    let q = Quaternion::from_xyzw(raw.map(T::widen));
+    q.check("quaternion")?;
+    if keep_unit && num_traits::Float::abs(q.norm2() - W::<T>::c(1.0)) <= band {
+        return Ok(raw);
+    }
+    Ok(o::<T>(UnitQuaternion::try_new(q)?))
 }
 
 /// The stored quaternions, optionally canonical (`w ≥ 0`) and/or scalar first.
