@@ -413,21 +413,21 @@ pub fn check_batch_f32(data: &[u8]) {
         let e = unit_err(u);
         assert!(finite(u) && e <= 4.0, "from_quat row {i}: {:?} -> {u:?}, |norm - 1| = {e} eps", raw[i]);
     }
-    // The normalized rows `as_quat` returns: as `normalize_quat` (square root and
-    // division in f64) to an ulp, equal to the stored row wherever that was normalized,
-    // and the flag set exactly when some row differs from the stored one.
+    // The normalized rows `as_quat` returns: the core's `q/|q|` in f64 (a square root
+    // and a division), rounded, to an ulp; equal to the stored row wherever that was
+    // normalized; and the flag set exactly when some row differs from the stored one.
     let mut stored = vec![[0.0f32; 4]; n];
     let mut nb = vec![std::mem::MaybeUninit::<[f32; 4]>::uninit(); n];
     let differs = so3::from_quat_and_normalized(&raw, false, &mut stored, &mut nb).expect("checked above");
     assert_eq!(stored, q, "from_quat_and_normalized stores what from_quat stores");
     // SAFETY: the kernel writes every row.
     let nz: Vec<[f32; 4]> = nb.iter().map(|v| unsafe { v.assume_init() }).collect();
-    let mut want = vec![[0.0f32; 4]; n];
-    so3::normalize_quat(&raw, false, &mut want).expect("checked above");
     for i in 0..n {
+        let u = UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i].map(f64::from))).expect("checked above");
+        let want = u.quaternion().to_xyzw().map(|x| x as f32);
         for k in 0..4 {
-            let d = (f64::from(nz[i][k]) - f64::from(want[i][k])).abs();
-            assert!(d <= f64::from(f32::EPSILON) * f64::from(want[i][k].abs()).max(f64::from(f32::MIN_POSITIVE)), "normalized row {i}: {:?} against {:?}", nz[i], want[i]);
+            let d = (f64::from(nz[i][k]) - f64::from(want[k])).abs();
+            assert!(d <= f64::from(f32::EPSILON) * f64::from(want[k].abs()).max(f64::from(f32::MIN_POSITIVE)), "normalized row {i}: {:?} against {want:?}", nz[i]);
         }
         if q[i] != raw[i] {
             assert_eq!(nz[i], q[i], "row {i} was stored normalized");

@@ -46,7 +46,7 @@ def so2_apply(r: Arr[F], p: Arr[F]) -> Arr[F]: ...
 def so2_powf(r: Arr[F], t: Arr[F]) -> Arr[F]: ...
 
 # 3D rotations, rows [x, y, z, w]
-def so3_from_quat(q: Arr[F], scalar_first: bool, cls: type | None = None) -> Any: ...  # cls: wrap as cls(_quat=...)
+def so3_from_quat(q: Arr[F], scalar_first: bool, cls: type | None = None) -> Any: ...  # cls: wrap as cls(_quat=...), float32 with _quat_out
 def so3_to_quat(q: Arr[F], canonical: bool, scalar_first: bool) -> Arr[F]: ...
 def so3_compose(a: Arr[F], b: Arr[F], cls: type | None = None) -> Any: ...
 def so3_inverse(q: Arr[F], cls: type | None = None) -> Any: ...
@@ -89,7 +89,9 @@ def so2_align_vectors(a: Arr[F], b: Arr[F], weights: Optional[Arr[F]]) -> Tuple[
 #       Rotation's constructors; the common NumPy case straight to the kernel, every
 #       other call to the Python implementations registered above.
 #   _RotationBase, _QuaternionBase: the compiled base classes of Rotation and
-#       Quaternion, holding `_quat` / `_q` (an array, or one row inline).
+#       Quaternion, holding `_quat` / `_q` (an array, or one row inline);
+#       _RotationBase also `_quat_out` (None, or the normalized float32 quaternions
+#       that as_quat returns where they differ from the stored ones).
 #   _install_method(cls, name, which, fallback, ndarray, signature): puts the C
 #       method `which` (rotation_mul, _inv, _as_quat, _as_matrix, _as_rotvec, _apply,
 #       _slerp; quaternion_mul, _conj) in cls as `name`; it takes single operands of

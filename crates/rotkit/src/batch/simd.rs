@@ -396,10 +396,6 @@ pub unsafe fn compose_f64(a: &[Q64], b: &[Q64], out: &mut [Q64]) {
         store_p2(out[i..i + 2].as_mut_ptr().cast(), r);
         i += 2;
     }
-    if i < full {
-        let r = one(ld(a, sa, pa, i), ld(b, sb, pb, i));
-        store_p2(out[i..i + 2].as_mut_ptr().cast(), r);
-    }
     if full < n {
         let pad = |s: &[Q64], single: bool| -> [Q64; 2] { [s[if single { 0 } else { n - 1 }]; 2] };
         let (x, y) = (pad(a, sa), pad(b, sb));

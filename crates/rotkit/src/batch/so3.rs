@@ -68,21 +68,20 @@ fn nv<T: Real>(v: V<W<T>>) -> V<T> {
 /// would inherit that (as_matrix measured 0.71 eps against scipy's 0.25). Stored, it is
 /// made unit to O(eps²) by the Newton step of every float32 read ([`r`]), so a float32
 /// result is computed from the exact rotation given and rounded once, as scipy's (which
-/// keeps float64). `as_quat` returns [`normalize_quat`] of the input instead (the
-/// bindings keep it beside the stored value when it differs), which is what scipy
-/// returns. f64 stores the normalized value.
+/// keeps float64). `as_quat` returns the normalized quaternion instead, which is what
+/// scipy returns ([`from_quat_and_normalized`]). f64 stores the normalized value.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    from_quat_impl(q, scalar_first, T::eps().widen() > W::<T>::eps(), out)
+    try_map(q, out, |a| {
+        let (raw, u, kept) = as_given(a, scalar_first);
+        u.check("quaternion")?;
+        if kept {
+            return Ok(raw);
+        }
+        Ok(o::<T>(UnitQuaternion::try_new(u)?))
+    })
 }
 
-/// `q/|q|` computed in f64 and rounded, for every row: what [`from_quat`] stores for
-/// float64, and what `as_quat` returns for float32 quaternions that `from_quat` keeps
-/// as given. Errors as [`from_quat`].
-pub fn normalize_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    from_quat_impl(q, scalar_first, false, out)
-}
-
-/// [`from_quat`] into `out`, and [`normalize_quat`] of the same input into
+/// [`from_quat`] into `out`, and the normalized quaternions (rounded once) into
 /// `normalized` in a second parallel pass that compares the two: returns whether any
 /// row differs (only float32 rows kept as given can). For the bindings, which keep the
 /// normalized rows for `as_quat` only when they differ.
@@ -118,17 +117,13 @@ pub fn from_quat_and_normalized<T: Real>(
 /// `inline(always)` so that it takes the features of the function it is compiled into.
 #[inline(always)]
 pub(super) fn normalized_serial<T: Real>(q: &[Q<T>], s: &[Q<T>], n: &mut [core::mem::MaybeUninit<Q<T>>], scalar_first: bool) -> bool {
-    let keep_unit = T::eps().widen() > W::<T>::eps();
-    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
     let mut any = false;
     for ((n, q), s) in n.iter_mut().zip(q).zip(s) {
         // A row further from unit was stored normalized by the first pass. One kept as
         // given (|q|² = 1 + δ, |δ| ≤ eps) is normalized by two Newton steps in f64 (off
         // by O(δ⁴), 1e-28, where a square root and a division round to 1e-16): no square
         // root or division, so the loop vectorizes.
-        let raw = if scalar_first { [q[1], q[2], q[3], q[0]] } else { *q };
-        let u = Quaternion::from_xyzw(raw.map(T::widen));
-        let kept = keep_unit && num_traits::Float::abs(u.norm2() - W::<T>::c(1.0)) <= band;
+        let (_, u, kept) = as_given(q, scalar_first);
         let m = o::<T>(UnitQuaternion::from_near_unit(UnitQuaternion::from_near_unit(u).quaternion()));
         let v = if kept { m } else { *s };
         n.write(v);
@@ -137,21 +132,15 @@ pub(super) fn normalized_serial<T: Real>(q: &[Q<T>], s: &[Q<T>], n: &mut [core::
     any
 }
 
-fn from_quat_impl<T: Real>(q: &[Q<T>], scalar_first: bool, keep_unit: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    try_map(q, out, |a| quat_row(a, scalar_first, keep_unit))
-}
-
-/// One row of [`from_quat`] (`keep_unit`: keep a float32 row that is unit to rounding).
+/// A row given to [`from_quat`]: as `[x, y, z, w]`, widened, and whether it is kept as
+/// given (float32 and `||q|² − 1| ≤ eps`, with a 2⁻⁸ margin).
 #[inline(always)]
-fn quat_row<T: Real>(a: &Q<T>, scalar_first: bool, keep_unit: bool) -> Result<Q<T>, Error> {
-    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
+fn as_given<T: Real>(a: &Q<T>, scalar_first: bool) -> (Q<T>, Quaternion<W<T>>, bool) {
     let raw = if scalar_first { [a[1], a[2], a[3], a[0]] } else { *a };
-    let q = Quaternion::from_xyzw(raw.map(T::widen));
-    q.check("quaternion")?;
-    if keep_unit && num_traits::Float::abs(q.norm2() - W::<T>::c(1.0)) <= band {
-        return Ok(raw);
-    }
-    Ok(o::<T>(UnitQuaternion::try_new(q)?))
+    let u = Quaternion::from_xyzw(raw.map(T::widen));
+    let band = T::eps().widen() * W::<T>::c(1.0 + 1.0 / 256.0);
+    let kept = T::eps().widen() > W::<T>::eps() && num_traits::Float::abs(u.norm2() - W::<T>::c(1.0)) <= band;
+    (raw, u, kept)
 }
 
 /// The stored quaternions, optionally canonical (`w ≥ 0`) and/or scalar first.
@@ -183,14 +172,14 @@ pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
         let n = out.len();
-        if let (Some(a), Some(b), Some(o)) = (as_f32(a), as_f32(b), as_f32_mut(out)) {
+        if let (Some(a), Some(b), Some(o)) = (rows_as::<f32, _, 4>(a), rows_as::<f32, _, 4>(b), rows_as_mut::<f32, _, 4>(out)) {
             if a.len() == n && b.len() == n {
                 // SAFETY: the CPU has AVX2 and FMA (checked above).
                 super::zip_chunks(a, b, o, |o, a, b| unsafe { super::simd::compose(a, b, o) });
                 return;
             }
         }
-        if let (Some(a), Some(b), Some(o)) = (as_f64(a), as_f64(b), as_f64_mut(out)) {
+        if let (Some(a), Some(b), Some(o)) = (rows_as::<f64, _, 4>(a), rows_as::<f64, _, 4>(b), rows_as_mut::<f64, _, 4>(out)) {
             // SAFETY (each arm): the CPU has AVX2 and FMA (checked above); the kernel
             // takes operands of the output's length or of length 1.
             match (a.len() == n, b.len() == n) {
@@ -205,27 +194,17 @@ pub fn compose<T: Real>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
     zip_map(a, b, out, compose_one);
 }
 
-/// `s` as float32 rows when `T` is f32.
+/// `s` as rows of `U` when `T` is `U` (a float type named at run time, for the kernels
+/// written for one of them).
 #[inline(always)]
-fn as_f32<T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[f32; K]]> {
-    // SAFETY: T is f32.
-    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[f32; K]]) })
-}
-/// `s` as float64 rows when `T` is f64.
-#[inline(always)]
-fn as_f64<T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[f64; K]]> {
-    // SAFETY: T is f64.
-    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[f64; K]]) })
+fn rows_as<U: Real, T: Real, const K: usize>(s: &[[T; K]]) -> Option<&[[U; K]]> {
+    // SAFETY: T is U.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<U>()).then(|| unsafe { &*(s as *const [[T; K]] as *const [[U; K]]) })
 }
 #[inline(always)]
-fn as_f64_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f64; K]]> {
-    // SAFETY: T is f64.
-    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[f64; K]]) })
-}
-#[inline(always)]
-fn as_f32_mut<T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[f32; K]]> {
-    // SAFETY: T is f32.
-    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[f32; K]]) })
+fn rows_as_mut<U: Real, T: Real, const K: usize>(s: &mut [[T; K]]) -> Option<&mut [[U; K]]> {
+    // SAFETY: T is U.
+    (core::any::TypeId::of::<T>() == core::any::TypeId::of::<U>()).then(|| unsafe { &mut *(s as *mut [[T; K]] as *mut [[U; K]]) })
 }
 
 /// One composition, as [`compose`] computes it: float64 by the compensated product of
@@ -304,7 +283,7 @@ pub fn apply<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -
 fn apply_simd<T: Real>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]) -> Option<Option<usize>> {
     #[cfg(target_arch = "x86_64")]
     if q.len() == out.len() && v.len() == out.len() && super::simd::available() {
-        if let (Some(q), Some(v), Some(o)) = (as_f32(q), as_f32(v), as_f32_mut(out)) {
+        if let (Some(q), Some(v), Some(o)) = (rows_as::<f32, _, 4>(q), rows_as::<f32, _, 3>(v), rows_as_mut::<f32, _, 3>(out)) {
             // SAFETY: the CPU has AVX2 and FMA (checked above).
             return Some(super::zip_check(q, v, o, |o, q, v| unsafe { super::simd::apply(q, v, inverse, o) }, not_finite::<f32, 3>));
         }
