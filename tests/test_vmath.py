@@ -88,3 +88,52 @@ def test_outside_the_domain_is_an_error_not_nan():
         fast([math.inf], [1.0])
     # The smallest normal magnitudes are inside it.
     assert fast([2.3e-308, -3e-308], [-2.3e-308, 1e-320]).tolist() == [math.atan2(2.3e-308, -2.3e-308), math.atan2(-3e-308, 1e-320)]
+
+
+# The middle angle of a Tait–Bryan sequence is atan2(y, x) − π/2 with y ≥ 0, taken in
+# one rounding (atan2 then a subtraction rounded twice: up to 1.9 eps against 1.2 in the
+# as_euler middle angle). Its bound is the same 0.7 ulp, of the difference.
+
+
+def upper(y, x, offset):
+    yx = np.stack([np.asarray(y, float), np.asarray(x, float)], 1)
+    return _rk._atan2(yx, upper=offset).ravel()
+
+
+@pytest.mark.parametrize("name", list(SETS))
+def test_upper_less_half_pi_within_0_7_ulp(name):
+    y, x = SETS[name]
+    y = np.abs(y)
+    got = upper(y, x, True)
+    err = np.empty(len(got))
+    for k, (yk, xk) in enumerate(zip(y, x)):
+        # atan2(y, x) − π/2 = −atan(x/y) for y > 0, with no cancellation at 40 digits.
+        yk, xk = mpmath.mpf(float(yk)), mpmath.mpf(float(xk))
+        exact = -mpmath.atan(xk / yk) if yk > 0 else mpmath.atan2(yk, xk) - mpmath.pi / 2
+        err[k] = float(abs(mpmath.mpf(float(got[k])) - exact) / np.spacing(abs(float(exact))))
+    assert err.max() <= 0.7, f"{name}: {err.max():.4f} ulp at y={y[err.argmax()]!r}, x={x[err.argmax()]!r}"
+
+
+def test_upper_near_its_zero_keeps_relative_accuracy():
+    # x tiny against y: atan2 − π/2 = −atan(x/y), which a subtraction after atan2 would
+    # round to an ulp of π/2 (2.2e-16), whatever its size.
+    g = np.random.default_rng(5)
+    y = g.uniform(0.5, 1, 500)
+    x = np.where(g.random(500) < 0.5, -1, 1) * y * 10.0 ** g.uniform(-15, -2, 500)
+    got = upper(y, x, True)
+    want = np.array([float(-mpmath.atan(mpmath.mpf(float(a)) / mpmath.mpf(float(b)))) for a, b in zip(x, y)])
+    assert np.all(np.abs(got - want) <= np.spacing(np.abs(want)))
+
+
+def test_upper_without_offset_is_atan2_and_the_edges_are_exact():
+    y, x = SETS["uniform"]
+    y = np.abs(y)
+    assert np.array_equal(upper(y, x, False), fast(y, x))
+    pi = math.pi
+    got = upper([0.0, 1.0, 0.0, 1.0, -0.0], [1.0, 0.0, -1.0, 1.0, 1.0], True)
+    assert got.tolist() == [-pi / 2, 0.0, pi / 2, -pi / 4, -pi / 2]
+
+
+def test_upper_rejects_negative_y():
+    with pytest.raises(ValueError, match=r"yx\[1\].*y must be >= 0"):
+        upper([1.0, -1e-300], [1.0, 1.0], True)

@@ -96,5 +96,6 @@ def so2_align_vectors(a: Arr[F], b: Arr[F], weights: Optional[Arr[F]]) -> Tuple[
 #       method `which` (rotation_mul, _inv, _as_quat, _as_matrix, _as_rotvec, _apply,
 #       _slerp; quaternion_mul, _conj) in cls as `name`; it takes single operands of
 #       exactly cls itself and calls fallback(self, ...) otherwise.
-#   _matrix1(q): (4,) -> (3, 3).   _atan2(yx): (n, 2) rows [y, x] -> (n, 1), the
-#       kernels' own atan2 (for tests/test_vmath.py).
+#   _matrix1(q): (4,) -> (3, 3).   _atan2(yx, upper=None): (n, 2) rows [y, x] ->
+#       (n, 1), the kernels' own atan2 (for tests/test_vmath.py); upper=True/False:
+#       the middle Euler angle's, atan2 - pi/2 rounded once / atan2, for y >= 0.

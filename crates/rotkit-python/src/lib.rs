@@ -53,13 +53,19 @@ fn simd_available() -> bool {
 }
 
 /// `atan2(y, x)` of `(n, 2)` float64 rows `[y, x]` by the kernels' own `atan2`
-/// (`rotkit::batch::vmath`), for its accuracy test; not part of the API.
+/// (`rotkit::batch::vmath`), for its accuracy test; not part of the API. With `upper`
+/// (rows with `y ≥ 0` only), the middle Euler angle's variant: `atan2(y, x) − π/2`
+/// rounded once for `upper=True`, `atan2(y, x)` for `upper=False`.
 #[pyfunction]
-fn _atan2<'py>(py: Python<'py>, yx: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (yx, upper=None))]
+fn _atan2<'py>(py: Python<'py>, yx: &Bound<'py, PyAny>, upper: Option<bool>) -> PyResult<Bound<'py, PyAny>> {
     marshal::try_unary::<f64, 2, 1>(py, "yx", yx, |i, o| {
         let (y, x): (Vec<f64>, Vec<f64>) = i.iter().map(|r| (r[0], r[1])).unzip();
         let mut t = vec![0.0; i.len()];
-        rotkit::batch::vmath::atan2_slice(&y, &x, &mut t)?;
+        match upper {
+            None => rotkit::batch::vmath::atan2_slice(&y, &x, &mut t)?,
+            Some(offset) => rotkit::batch::vmath::atan2_upper_slice(&y, &x, offset, &mut t)?,
+        }
         for (o, t) in o.iter_mut().zip(t) {
             o[0] = t;
         }

@@ -259,12 +259,12 @@ pub unsafe fn apply(q: &[Q], v: &[V], inverse: bool, out: &mut [V]) {
 /// # Safety
 /// The CPU must have AVX2 and FMA ([`available`]).
 #[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(
+pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool, const EXT: bool>(
     q: &[[T; 4]],
     out: &mut [[T; 3]],
     p: &super::so3::EulerPlan,
 ) -> bool {
-    super::so3::euler_serial::<T, I, J, SYM>(q, out, p)
+    super::so3::euler_serial::<T, I, J, SYM, EXT>(q, out, p)
 }
 
 /// [`vmath::atan2_serial`](super::vmath::atan2_serial) compiled for AVX2 + FMA.
@@ -274,6 +274,15 @@ pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, cons
 #[target_feature(enable = "avx2,fma")]
 pub(super) unsafe fn atan2_loop(y: &[f64], x: &[f64], out: &mut [f64]) {
     super::vmath::atan2_serial(y, x, out)
+}
+
+/// [`vmath::atan2_upper_serial`](super::vmath::atan2_upper_serial) compiled for AVX2 + FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn atan2_upper_loop(y: &[f64], x: &[f64], offset: bool, out: &mut [f64]) {
+    super::vmath::atan2_upper_serial(y, x, offset, out)
 }
 
 /// [`so3::rotvec_serial`](super::so3::rotvec_serial) compiled for AVX2 + FMA.

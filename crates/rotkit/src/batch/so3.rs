@@ -412,6 +412,8 @@ pub fn from_euler<T: Real>(seq: &EulerSeq, angles: &[T], out: &mut [Q<T>]) -> Re
 /// one `atan2` each of the products `(a + ib)(c ∓ id)` (Kahan's FMA forms, so the
 /// arguments are exact to an ulp), which puts them in (−π, π] with no wrap and one
 /// rounding; the `atan2` is [`super::vmath::atan2`] (about 0.5 ulp, no libm call). The
+/// middle angle of a Tait–Bryan sequence is `atan2 − π/2` rounded once
+/// ([`super::vmath::atan2_upper`], whose argument `y` is never negative). The
 /// formula is invariant under scaling the quaternion, so float32 data are widened and
 /// used as they are. On x86-64 with AVX2 the loop is compiled for AVX2 + FMA.
 pub fn to_euler<T: Real<Wide = f64>>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>]) -> Result<bool, Error> {
@@ -424,30 +426,42 @@ pub fn to_euler<T: Real<Wide = f64>>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>
     let (i, j, k0) = if intrinsic { (ax[2], ax[1], ax[0]) } else { (ax[0], ax[1], ax[2]) };
     let data_eps = T::eps().widen();
     let (exact, tol) = crate::euler::lock_bands(data_eps);
-    let plan = EulerPlan { extrinsic: !intrinsic, exact, tol };
+    let half = if i == k0 { 0.0 } else { core::f64::consts::FRAC_PI_2 };
+    let plan = EulerPlan { exact, lock_lo: tol - half, lock_hi: (core::f64::consts::PI - half) - tol };
     let locked = AtomicBool::new(false);
     macro_rules! run {
-        ($i:literal, $j:literal, $sym:literal) => {
+        ($i:literal, $j:literal, $sym:literal, $ext:literal) => {
             super::map_chunks(q, out, |o, a| {
-                if euler_loop::<T, $i, $j, $sym>(a, o, &plan) {
+                if euler_loop::<T, $i, $j, $sym, $ext>(a, o, &plan) {
                     locked.store(true, Ordering::Relaxed);
                 }
             })
         };
     }
+    // The order of the angles is a parameter of the kernel too: a run-time choice cost
+    // 3 % of its time (the selects it left in the loop).
+    macro_rules! by_order {
+        ($i:literal, $j:literal, $sym:literal) => {
+            if intrinsic {
+                run!($i, $j, $sym, false)
+            } else {
+                run!($i, $j, $sym, true)
+            }
+        };
+    }
     match (i, j, i == k0) {
-        (0, 1, false) => run!(0, 1, false),
-        (0, 2, false) => run!(0, 2, false),
-        (1, 0, false) => run!(1, 0, false),
-        (1, 2, false) => run!(1, 2, false),
-        (2, 0, false) => run!(2, 0, false),
-        (2, 1, false) => run!(2, 1, false),
-        (0, 1, true) => run!(0, 1, true),
-        (0, 2, true) => run!(0, 2, true),
-        (1, 0, true) => run!(1, 0, true),
-        (1, 2, true) => run!(1, 2, true),
-        (2, 0, true) => run!(2, 0, true),
-        _ => run!(2, 1, true),
+        (0, 1, false) => by_order!(0, 1, false),
+        (0, 2, false) => by_order!(0, 2, false),
+        (1, 0, false) => by_order!(1, 0, false),
+        (1, 2, false) => by_order!(1, 2, false),
+        (2, 0, false) => by_order!(2, 0, false),
+        (2, 1, false) => by_order!(2, 1, false),
+        (0, 1, true) => by_order!(0, 1, true),
+        (0, 2, true) => by_order!(0, 2, true),
+        (1, 0, true) => by_order!(1, 0, true),
+        (1, 2, true) => by_order!(1, 2, true),
+        (2, 0, true) => by_order!(2, 0, true),
+        _ => by_order!(2, 1, true),
     }
     Ok(locked.into_inner())
 }
@@ -455,22 +469,23 @@ pub fn to_euler<T: Real<Wide = f64>>(seq: &EulerSeq, q: &[Q<T>], out: &mut [V<T>
 /// The per-call constants of [`to_euler`]'s element formula.
 #[derive(Clone, Copy)]
 pub(super) struct EulerPlan {
-    /// Angles returned in the extrinsic order (else reversed, for intrinsic sequences).
-    extrinsic: bool,
     /// Within this of the lock, the third angle is set to 0.
     exact: f64,
-    /// Within this of the lock, the rotation is reported as locked.
-    tol: f64,
+    /// The middle angle at or below `lock_lo`, or at or above `lock_hi`, is reported as
+    /// locked: within `tol` of either end of its range ([0, π], or [−π/2, π/2] for
+    /// Tait–Bryan sequences).
+    lock_lo: f64,
+    lock_hi: f64,
 }
 
 /// [`euler_one`] over a chunk, compiled for AVX2 + FMA where the CPU has them.
-fn euler_loop<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(q: &[Q<T>], out: &mut [V<T>], p: &EulerPlan) -> bool {
+fn euler_loop<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool, const EXT: bool>(q: &[Q<T>], out: &mut [V<T>], p: &EulerPlan) -> bool {
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
         // SAFETY: the CPU has AVX2 and FMA (checked above).
-        return unsafe { super::simd::euler_loop::<T, I, J, SYM>(q, out, p) };
+        return unsafe { super::simd::euler_loop::<T, I, J, SYM, EXT>(q, out, p) };
     }
-    euler_serial::<T, I, J, SYM>(q, out, p)
+    euler_serial::<T, I, J, SYM, EXT>(q, out, p)
 }
 
 /// The loop of [`euler_loop`]; `inline(always)` so that it takes the features of the
@@ -481,7 +496,7 @@ fn euler_loop<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bo
 /// angles ([`euler_angles`]). Fused into one loop the formula needs more than the 16
 /// AVX2 registers, and the spills cost a fifth of its time.
 #[inline(always)]
-pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool>(
+pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, const SYM: bool, const EXT: bool>(
     q: &[Q<T>],
     out: &mut [V<T>],
     p: &EulerPlan,
@@ -506,15 +521,18 @@ pub(super) fn euler_serial<T: Real<Wide = f64>, const I: usize, const J: usize, 
             }
             lock[e].write(l);
         }
-        for k in 0..3 {
+        // SAFETY (both loops): entry e < n was written by the first pass.
+        for e in 0..n {
+            t[0][e].write(super::vmath::atan2_upper(unsafe { y[0][e].assume_init() }, unsafe { x[0][e].assume_init() }, !SYM));
+        }
+        for k in 1..3 {
             for e in 0..n {
-                // SAFETY: entry e < n was written by the first pass.
                 t[k][e].write(super::vmath::atan2(unsafe { y[k][e].assume_init() }, unsafe { x[k][e].assume_init() }));
             }
         }
         for (e, o) in o.iter_mut().enumerate() {
             // SAFETY: entry e < n was written by the first two passes.
-            let (ang, l) = unsafe { euler_angles::<I, J, SYM>([t[0][e].assume_init(), t[1][e].assume_init(), t[2][e].assume_init()], lock[e].assume_init(), p) };
+            let (ang, l) = unsafe { euler_angles::<I, J, SYM, EXT>([t[0][e].assume_init(), t[1][e].assume_init(), t[2][e].assume_init()], lock[e].assume_init(), p) };
             *o = ang.map(T::narrow);
             locked |= l;
         }
@@ -568,7 +586,7 @@ fn euler_args<const I: usize, const J: usize, const SYM: bool>(q: [f64; 4], p: &
 /// The Euler angles from the `atan2`s `t` and the lock tests of [`euler_args`], and
 /// whether the rotation is at gimbal lock.
 #[inline(always)]
-fn euler_angles<const I: usize, const J: usize, const SYM: bool>(t: [f64; 3], (at0, at_pi): (bool, bool), p: &EulerPlan) -> ([f64; 3], bool) {
+fn euler_angles<const I: usize, const J: usize, const SYM: bool, const EXT: bool>(t: [f64; 3], (at0, at_pi): (bool, bool), p: &EulerPlan) -> ([f64; 3], bool) {
     use core::f64::consts::PI;
     let sign = if (I + 1) % 3 == J { 1.0 } else { -1.0 };
     let mid = t[0];
@@ -580,15 +598,16 @@ fn euler_angles<const I: usize, const J: usize, const SYM: bool>(t: [f64; 3], (a
     } else {
         total
     };
-    let (first, last) = match (at0 || at_pi, p.extrinsic) {
+    let (first, last) = match (at0 || at_pi, EXT) {
         (false, _) => (t[1], t[2]),
         (true, true) => (if at0 { total } else { -total }, 0.0),
         (true, false) => (0.0, total),
     };
     let last = if SYM { last } else { last * sign };
-    let locked = mid <= p.tol || (mid - PI).abs() <= p.tol;
-    let m = if SYM { mid } else { mid - core::f64::consts::FRAC_PI_2 };
-    (if p.extrinsic { [first, m, last] } else { [last, m, first] }, locked)
+    // `mid` is the middle angle, in [0, π] (SYM) or [−π/2, π/2]: locked within `tol`
+    // of either end.
+    let locked = mid <= p.lock_lo || mid >= p.lock_hi;
+    (if EXT { [first, mid, last] } else { [last, mid, first] }, locked)
 }
 
 /// From Davenport angles about `axes` (unit, consecutive orthogonal), broadcasting length 1.

@@ -68,7 +68,30 @@ const SIGN: u64 = 1 << 63;
 /// [2⁻¹⁰²², 1e300]. See the module notes.
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
-    let (ax, ay) = (x.abs(), y.abs());
+    atan2_less::<true>(y, x, [(0.0, 0.0), FRAC_PI_2, PI])
+}
+
+/// `atan2(y, x) − π/2` for `y ≥ 0` (with `offset`; else `atan2(y, x)`), rounded
+/// once from the double-double sum, where a subtraction after [`atan2`] rounded twice.
+/// The middle Euler angle of a Tait–Bryan sequence is this. Same domain as [`atan2`];
+/// for `y < 0` the result is meaningless.
+#[inline(always)]
+pub(crate) fn atan2_upper(y: f64, x: f64, offset: bool) -> f64 {
+    if offset {
+        let m = |k: (f64, f64)| (k.0 - FRAC_PI_2.0, k.1 - FRAC_PI_2.1);
+        atan2_less::<false>(y, x, [m((0.0, 0.0)), m(FRAC_PI_2), m(PI)])
+    } else {
+        atan2_less::<false>(y, x, [(0.0, 0.0), FRAC_PI_2, PI])
+    }
+}
+
+/// `atan2(y, x) − K₀` given the constants `K − K₀` for `K` = 0, π/2, π, each a
+/// double-double whose high part is a multiple of 2⁻⁴⁰ (then `K ± π/4` of the high
+/// parts is exact, and `|K − K₀ ± π/4|` is 0 or at least π/4 > |t|, which Fast2Sum
+/// needs). `SIGNED`: `y` of either sign (else `y ≥ 0`, and the sign is not copied).
+#[inline(always)]
+fn atan2_less<const SIGNED: bool>(y: f64, x: f64, k: [(f64, f64); 3]) -> f64 {
+    let (ax, ay) = (x.abs(), if SIGNED { y.abs() } else { y });
     let swap = ay > ax;
     let n = if swap { ax } else { ay };
     let d = if swap { ay } else { ax };
@@ -98,11 +121,11 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     // |atan2| = K + s (atan c + atan t): K, s by octant.
     let neg_x = x.is_sign_negative();
     let (k_hi, k_lo) = if swap {
-        FRAC_PI_2
+        k[1]
     } else if neg_x {
-        PI
+        k[2]
     } else {
-        (0.0, 0.0)
+        k[0]
     };
     // s = −1 as a sign flip (an xor, where a product by −1 would lengthen the chain).
     let flip = if swap != neg_x { SIGN } else { 0 };
@@ -113,7 +136,12 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let h = h1 + neg(t);
     let e = neg(t) - (h - h1);
     let lo = e + (k_lo + neg(c_lo + tail));
-    f64::from_bits((h + lo).to_bits() | (y.to_bits() & SIGN))
+    let r = h + lo;
+    if SIGNED {
+        f64::from_bits(r.to_bits() | (y.to_bits() & SIGN))
+    } else {
+        r
+    }
 }
 
 /// `out[i] = atan2(y[i], x[i])` by [`atan2`], with the AVX2 + FMA build where the CPU
@@ -123,13 +151,7 @@ pub fn atan2(y: f64, x: f64) -> f64 {
 /// The first `i` outside [`atan2`]'s domain, before anything is written.
 pub fn atan2_slice(y: &[f64], x: &[f64], out: &mut [f64]) -> core::result::Result<(), (usize, crate::Error)> {
     assert!(y.len() == out.len() && x.len() == out.len(), "atan2_slice: lengths differ");
-    let outside = |(y, x): (&f64, &f64)| {
-        let m = y.abs().max(x.abs());
-        !(m == 0.0 || (f64::MIN_POSITIVE..=1e300).contains(&m))
-    };
-    if let Some(i) = y.iter().zip(x).position(outside) {
-        return Err((i, crate::Error::Invalid("y, x must have max(|y|, |x|) zero or in [2^-1022, 1e300]".into())));
-    }
+    in_domain(y, x)?;
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
         // SAFETY: the CPU has AVX2 and FMA (checked above).
@@ -140,11 +162,53 @@ pub fn atan2_slice(y: &[f64], x: &[f64], out: &mut [f64]) -> core::result::Resul
     Ok(())
 }
 
+/// `out[i] = atan2_upper(y[i], x[i], offset)`, as [`atan2_slice`] (the middle Euler
+/// angle's `atan2`, exposed for its accuracy test).
+///
+/// # Errors
+/// The first `i` outside [`atan2`]'s domain or with `y[i] < 0` (or NaN), before anything
+/// is written. `y = −0` is taken as `+0`.
+pub fn atan2_upper_slice(y: &[f64], x: &[f64], offset: bool, out: &mut [f64]) -> core::result::Result<(), (usize, crate::Error)> {
+    assert!(y.len() == out.len() && x.len() == out.len(), "atan2_upper_slice: lengths differ");
+    if let Some(i) = y.iter().position(|y| !(*y >= 0.0)) {
+        return Err((i, crate::Error::Invalid("y must be >= 0".into())));
+    }
+    in_domain(y, x)?;
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        unsafe { super::simd::atan2_upper_loop(y, x, offset, out) };
+        return Ok(());
+    }
+    atan2_upper_serial(y, x, offset, out);
+    Ok(())
+}
+
+/// The first `i` outside [`atan2`]'s domain.
+fn in_domain(y: &[f64], x: &[f64]) -> core::result::Result<(), (usize, crate::Error)> {
+    let outside = |(y, x): (&f64, &f64)| {
+        let m = y.abs().max(x.abs());
+        !(m == 0.0 || (f64::MIN_POSITIVE..=1e300).contains(&m))
+    };
+    match y.iter().zip(x).position(outside) {
+        Some(i) => Err((i, crate::Error::Invalid("y, x must have max(|y|, |x|) zero or in [2^-1022, 1e300]".into()))),
+        None => Ok(()),
+    }
+}
+
 /// The loop of [`atan2_slice`], inlined into the build it runs in.
 #[inline(always)]
 pub(super) fn atan2_serial(y: &[f64], x: &[f64], out: &mut [f64]) {
     for ((o, y), x) in out.iter_mut().zip(y).zip(x) {
         *o = atan2(*y, *x);
+    }
+}
+
+/// The loop of [`atan2_upper_slice`], inlined into the build it runs in.
+#[inline(always)]
+pub(super) fn atan2_upper_serial(y: &[f64], x: &[f64], offset: bool, out: &mut [f64]) {
+    for ((o, y), x) in out.iter_mut().zip(y).zip(x) {
+        *o = atan2_upper(*y, *x, offset);
     }
 }
 
