@@ -518,4 +518,20 @@ pub fn check_batch_f64(data: &[u8]) {
     assert!((0..n).all(|i| out[i] == core(&q[0], &b[i])), "compose broadcast a: {:?} * {b:?}", q[0]);
     so3::compose(&q, &b[..1], &mut out);
     assert!((0..n).all(|i| out[i] == core(&q[i], &b[0])), "compose broadcast b: {q:?} * {:?}", b[0]);
+    // slerp: its series against the core's libm form, unit, and broadcast as copies.
+    let t: Vec<f64> = (0..n).map(|_| r.f64()).filter(|t| t.is_finite() && t.abs() <= 1e6).collect();
+    if t.len() == n {
+        so3::slerp(&q, &b, &t, &mut out);
+        for i in 0..n {
+            let want = unit(&q[i]).slerp(unit(&b[i]), t[i]);
+            let d = rot_dist(unit(&out[i]), want) / f64::EPSILON;
+            assert!(d <= 16.0 * t[i].abs().max(1.0), "slerp row {i}: {:?} {:?} at {}: {d} eps from the core", q[i], b[i], t[i]);
+            let e = unit_err(&out[i]);
+            assert!(e <= 4.0, "slerp row {i}: |norm - 1| = {e} eps");
+        }
+        let mut full = vec![[0.0f64; 4]; n];
+        so3::slerp(&q[..1], &b, &t[..1], &mut out);
+        so3::slerp(&vec![q[0]; n], &b, &vec![t[0]; n], &mut full);
+        assert_eq!(out, full, "slerp broadcast a, t");
+    }
 }

@@ -2,7 +2,10 @@
 //! written once, per element"). So each kernel must equal, bit for bit, the element
 //! formula applied one at a time in `T::Wide` (f64) and rounded to `T` (the kernels
 //! compute float32 data in f64), on both sides of the parallel threshold, with
-//! length-1 operands broadcast, and a failing element reported by its index.
+//! length-1 operands broadcast, and a failing element reported by its index. The
+//! exceptions are the kernels with functions of their own where the core calls libm
+//! (`to_euler`'s `atan2`, `slerp`'s series): those equal the core's to a few roundings,
+//! and the core's bit for bit wherever they hand an element back to it.
 
 mod common;
 
@@ -282,18 +285,55 @@ macro_rules! batch_laws {
         }
 
         #[test]
-        fn slerp_kernel_is_the_element_formula_with_broadcasting() {
+        fn slerp_kernel_is_the_cores_slerp_to_rounding_and_broadcasts_bit_for_bit() {
+            // The kernel's power is a series (no libm) where the core calls sin, cos and
+            // atan2: the same rotation to a few roundings, and a length-1 operand gives
+            // the bits of its copies.
+            let tol = 8.0 * T::eps().widen();
             for n in SIZES {
                 let (a, b) = (rotations(n, 10), rotations(n, 11));
                 let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
                 let mut out = vec![[T::zero(); 4]; n];
                 batch::so3::slerp(&a, &b, &t, &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).slerp(rot(&b[i]), t[i].widen()))), "n = {n}");
+                for i in 0..n {
+                    let d = rot_dist(rot(&out[i]), rot(&a[i]).slerp(rot(&b[i]), t[i].widen()));
+                    assert!(d <= tol, "n = {n}, row {i}: {d:e}");
+                }
+                let mut full = vec![[T::zero(); 4]; n];
+                let (a0, b0, t0) = (vec![a[0]; n], vec![b[0]; n], vec![t[0]; n]);
                 batch::so3::slerp(&a[..1], &b, &t[..1], &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[i]), t[0].widen()))), "n = {n}");
+                batch::so3::slerp(&a0, &b, &t0, &mut full);
+                assert_eq!(out, full, "n = {n}");
                 batch::so3::slerp(&a[..1], &b[..1], &t, &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).slerp(rot(&b[0]), t[i].widen()))), "n = {n}");
+                batch::so3::slerp(&a0, &b0, &t, &mut full);
+                assert_eq!(out, full, "n = {n}");
+                batch::so3::slerp(&a, &b[..1], &t[..1], &mut out);
+                batch::so3::slerp(&a, &b0, &t0, &mut full);
+                assert_eq!(out, full, "n = {n}");
             }
+        }
+
+        #[test]
+        fn slerp_beyond_the_series_is_the_cores_bit_for_bit() {
+            // |t| times the angle beyond π (t outside [0, 1]) leaves the series' domain:
+            // those rows are the core's, mixed in one batch with rows the series takes.
+            let n = PAR_MIN + 4099;
+            let (a, b) = (rotations(n, 12), rotations(n, 13));
+            let t: Vec<T> = (0..n).map(|i| T::c(if i % 5 == 0 { 6.0 } else if i % 7 == 0 { -4.0 } else { 0.5 })).collect();
+            let mut out = vec![[T::zero(); 4]; n];
+            batch::so3::slerp(&a, &b, &t, &mut out);
+            let mut far = 0;
+            for i in 0..n {
+                let want = rot(&a[i]).slerp(rot(&b[i]), t[i].widen());
+                let half = rot(&a[i]).angle_to(rot(&b[i])) / 2.0;
+                if (t[i].widen() * half).abs() > 0.5 * std::f64::consts::PI * (1.0 + 1e-12) {
+                    assert_eq!(out[i], sq(want), "row {i}");
+                    far += 1;
+                } else {
+                    assert!(rot_dist(rot(&out[i]), want) <= 8.0 * T::eps().widen(), "row {i}");
+                }
+            }
+            assert!(far > n / 10, "{far} rows beyond the series");
         }
 
         /// Rotation vectors of angle beyond π go to the core's `from_rotvec` (bit for bit),

@@ -129,6 +129,19 @@ pub fn map_chunks<I: Sync, O: Send>(inp: &[I], out: &mut [O], g: impl Fn(&mut [O
     }
 }
 
+/// `g(chunk, start)` over chunks of `out`, `start` being the index of the chunk's first
+/// element: the driver of kernels whose operands broadcast in more ways than
+/// [`zip_chunks`] takes.
+pub fn chunks_at<O: Send>(out: &mut [O], g: impl Fn(&mut [O], usize) + Sync) {
+    let (p, split) = probe(out.len(), |p| g(&mut out[..p], 0));
+    let out = &mut out[p..];
+    if split {
+        pool().install(|| out.par_chunks_mut(CHUNK).enumerate().for_each(|(c, o)| g(o, p + c * CHUNK)));
+    } else {
+        g(out, p);
+    }
+}
+
 /// `out[i] = f(inp[i])?`. On failure returns the first failing index and its error;
 /// `out` is then partly written, and the caller must discard it.
 pub fn try_map<I: Sync, O: Send>(

@@ -267,6 +267,15 @@ pub(super) unsafe fn euler_loop<T: crate::Real<Wide = f64>, const I: usize, cons
     super::so3::euler_serial::<T, I, J, SYM, EXT>(q, out, p)
 }
 
+/// [`so3::slerp_serial`](super::so3::slerp_serial) compiled for AVX2 + FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA ([`available`]).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn slerp_loop<T: crate::Real<Wide = f64>>(a: &[[T; 4]], b: &[[T; 4]], t: &[T], out: &mut [[T; 4]]) -> bool {
+    super::so3::slerp_serial::<T>(a, b, t, out)
+}
+
 /// [`vmath::atan2_serial`](super::vmath::atan2_serial) compiled for AVX2 + FMA.
 ///
 /// # Safety

@@ -645,15 +645,96 @@ pub fn powf<T: Real>(q: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
 }
 
 /// Slerp from `a[i]` to `b[i]` at `t[i]`; each of the three may have length 1.
-pub fn slerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
+///
+/// The core's formula `a (a⁻¹ b)^t` (`UnitQuaternion::slerp`) written as a loop that
+/// vectorizes: `(a⁻¹ b)^t = exp(t log(a⁻¹ b))` with the logarithm's angle from
+/// [`vmath::atan2`](super::vmath::atan2) and the exponential by the series of
+/// [`vmath::rotvec_quat`](super::vmath::rotvec_quat), both products compensated
+/// (float64) as the core's, and no libm call. Where the power leaves the series'
+/// domain (`|t|` times the angle beyond π, which only `t` outside [0, 1] reaches) or
+/// `t` is not finite, the element is redone by the core's `slerp`.
+pub fn slerp<T: Real<Wide = f64>>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     let n = out.len();
-    let pick = |s: &[Q<T>], i: usize| if s.len() == 1 { s[0] } else { s[i] };
-    if t.len() == n && n != 1 {
-        let idx: Vec<usize> = (0..n).collect();
-        map(&idx, out, |&i| o::<T>(r(&pick(a, i)).slerp(r(&pick(b, i)), t[i].widen())));
-    } else {
-        zip_map(a, b, out, |a, b| o::<T>(r(a).slerp(r(b), t[0].widen())));
+    if n == 0 {
+        return;
     }
+    super::chunks_at(out, |chunk, start| {
+        const B: usize = SLERP_BLOCK;
+        // An operand of length 1 against n > 1 is read from a block of its copies.
+        let (ab, bb) = ((a.len() != n).then(|| [a[0]; B]), (b.len() != n).then(|| [b[0]; B]));
+        let tb = (t.len() != n).then(|| [t[0]; B]);
+        for (c, out) in chunk.chunks_mut(B).enumerate() {
+            let (i, m) = (start + c * B, out.len());
+            let (a, b, t) = (block(a, &ab, i, m), block(b, &bb, i, m), block(t, &tb, i, m));
+            if slerp_loop(a, b, t, out) {
+                for (((slot, a), b), t) in out.iter_mut().zip(a).zip(b).zip(t) {
+                    if !slerp_fast(a, b, *t).1 {
+                        *slot = o::<T>(r(a).slerp(r(b), t.widen()));
+                    }
+                }
+            }
+        }
+    });
+}
+
+/// Rotations per block of [`slerp`].
+const SLERP_BLOCK: usize = 64;
+
+/// Elements `i..i + m` of `s`, or of its copies `buf` when it is broadcast.
+#[inline(always)]
+fn block<'a, E>(s: &'a [E], buf: &'a Option<[E; SLERP_BLOCK]>, i: usize, m: usize) -> &'a [E] {
+    match buf {
+        Some(b) => &b[..m],
+        None => &s[i..i + m],
+    }
+}
+
+/// [`slerp_serial`] over a block, compiled for AVX2 + FMA where the CPU has them.
+fn slerp_loop<T: Real<Wide = f64>>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        return unsafe { super::simd::slerp_loop::<T>(a, b, t, out) };
+    }
+    slerp_serial::<T>(a, b, t, out)
+}
+
+/// The loop of [`slerp_loop`] (`inline(always)`: it takes the features of the function
+/// it is compiled into). Returns whether an element needs the core's `slerp`.
+#[inline(always)]
+pub(super) fn slerp_serial<T: Real<Wide = f64>>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) -> bool {
+    let mut far = false;
+    for (((o, a), b), t) in out.iter_mut().zip(a).zip(b).zip(t) {
+        let (q, ok) = slerp_fast(a, b, *t);
+        *o = q.map(T::narrow);
+        far |= !ok;
+    }
+    far
+}
+
+/// One slerp by the series, branch-free, and whether it is valid (see [`slerp`]).
+/// The steps are the core's `UnitQuaternion::slerp`: the shorter arc by the sign of
+/// the dot product summed in f64, the relative rotation by the compensated product.
+#[inline(always)]
+fn slerp_fast<T: Real<Wide = f64>>(a: &Q<T>, b: &Q<T>, t: T) -> ([f64; 4], bool) {
+    let (p, q) = (r(a).quaternion(), r(b).quaternion());
+    let dot = p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z;
+    let rel = crate::so3::compose_compensated(p.conj(), q);
+    let s = if dot < 0.0 { -1.0 } else { 1.0 };
+    let (x, y, z, w) = (s * rel.x, s * rel.y, s * rel.z, s * rel.w);
+    // The power: half the angle is atan2(n, w), and (v/n, w) is raised to t by
+    // [sin(t·half) v/n, cos(t·half)], the sine and cosine by the series of
+    // `rotvec_quat` for the rotation vector (2t·half, 0, 0). (Its rotation vector
+    // k v, k = 2t·half/n, measured 1.9 eps where this gives 1.4: the series then took
+    // the angle from |k v|, rounded through k and each component.)
+    let n = (x * x + y * y + z * z).sqrt();
+    let half = super::vmath::atan2(n, w);
+    let t = t.widen();
+    let (sc, ok) = super::vmath::rotvec_quat([(2.0 * t) * half, 0.0, 0.0]);
+    let k = if n == 0.0 { 0.0 } else { sc[0] / n };
+    let e = Quaternion::new(sc[3], k * x, k * y, k * z);
+    let out = crate::so3::compose_compensated(p, e);
+    (out.to_xyzw(), ok && t.is_finite())
 }
 
 /// Nlerp, broadcasting like [`slerp`].
