@@ -314,6 +314,21 @@ macro_rules! batch_laws {
         }
 
         #[test]
+        fn nlerp_kernel_is_the_element_formula_with_broadcasting() {
+            for n in SIZES {
+                let (a, b) = (rotations(n, 14), rotations(n, 15));
+                let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
+                let mut out = vec![[T::zero(); 4]; n];
+                batch::so3::nlerp(&a, &b, &t, &mut out);
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).nlerp(rot(&b[i]), t[i].widen()))), "n = {n}");
+                batch::so3::nlerp(&a[..1], &b, &t, &mut out);
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).nlerp(rot(&b[i]), t[i].widen()))), "n = {n}");
+                batch::so3::nlerp(&a, &b[..1], &t[..1], &mut out);
+                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).nlerp(rot(&b[0]), t[0].widen()))), "n = {n}");
+            }
+        }
+
+        #[test]
         fn slerp_beyond_the_series_is_the_cores_bit_for_bit() {
             // |t| times the angle beyond π (t outside [0, 1]) leaves the series' domain:
             // those rows are the core's, mixed in one batch with rows the series takes.

@@ -740,10 +740,14 @@ fn slerp_fast<T: Real<Wide = f64>>(a: &Q<T>, b: &Q<T>, t: T) -> ([f64; 4], bool)
 /// Nlerp, broadcasting like [`slerp`].
 pub fn nlerp<T: Real>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     let n = out.len();
-    let pick = |s: &[Q<T>], i: usize| if s.len() == 1 { s[0] } else { s[i] };
+    let at = |s: &[Q<T>], i: usize| if s.len() == n { s[i] } else { s[0] };
     if t.len() == n && n != 1 {
-        let idx: Vec<usize> = (0..n).collect();
-        map(&idx, out, |&i| o::<T>(r(&pick(a, i)).nlerp(r(&pick(b, i)), t[i].widen())));
+        super::chunks_at(out, |chunk, start| {
+            for (k, slot) in chunk.iter_mut().enumerate() {
+                let i = start + k;
+                *slot = o::<T>(r(&at(a, i)).nlerp(r(&at(b, i)), t[i].widen()));
+            }
+        });
     } else {
         zip_map(a, b, out, |a, b| o::<T>(r(a).nlerp(r(b), t[0].widen())));
     }
