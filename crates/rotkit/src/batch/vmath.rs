@@ -170,7 +170,7 @@ pub fn atan2_slice(y: &[f64], x: &[f64], out: &mut [f64]) -> core::result::Resul
 /// is written. `y = −0` is taken as `+0`.
 pub fn atan2_upper_slice(y: &[f64], x: &[f64], offset: bool, out: &mut [f64]) -> core::result::Result<(), (usize, crate::Error)> {
     assert!(y.len() == out.len() && x.len() == out.len(), "atan2_upper_slice: lengths differ");
-    if let Some(i) = y.iter().position(|y| !(*y >= 0.0)) {
+    if let Some(i) = y.iter().position(|y| y.is_nan() || *y < 0.0) {
         return Err((i, crate::Error::Invalid("y must be >= 0".into())));
     }
     in_domain(y, x)?;
