@@ -655,6 +655,8 @@ pub fn powf<T: Real>(q: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
 /// `t` is not finite, the element is redone by the core's `slerp`.
 pub fn slerp<T: Real<Wide = f64>>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
     let n = out.len();
+    let fits = |k: usize| k == n || k == 1;
+    assert!(fits(a.len()) && fits(b.len()) && fits(t.len()), "slerp: operand lengths {}, {} and {} do not broadcast to {n}", a.len(), b.len(), t.len());
     if n == 0 {
         return;
     }
