@@ -120,18 +120,13 @@ pub fn map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> O + Syn
 /// chunk at a time (the AVX2 ones).
 pub fn map_chunks<I: Sync, O: Send>(inp: &[I], out: &mut [O], g: impl Fn(&mut [O], &[I]) + Sync) {
     assert_eq!(inp.len(), out.len(), "map_chunks: input and output lengths differ");
-    let (p, split) = probe(inp.len(), |p| g(&mut out[..p], &inp[..p]));
-    let (out, inp) = (&mut out[p..], &inp[p..]);
-    if split {
-        pool().install(|| out.par_chunks_mut(CHUNK).zip(inp.par_chunks(CHUNK)).for_each(|(o, i)| g(o, i)));
-    } else {
-        g(out, inp);
-    }
+    chunks_at(out, |o, i| g(o, &inp[i..i + o.len()]));
 }
 
 /// `g(chunk, start)` over chunks of `out`, `start` being the index of the chunk's first
-/// element: the driver of kernels whose operands broadcast in more ways than
-/// [`zip_chunks`] takes.
+/// element: the head on the calling thread ([`probe`]), the rest split over the pool
+/// if it is worth it. The driver of [`map_chunks`], [`zip_chunks`] and of kernels whose
+/// operands broadcast in more ways than those take.
 pub fn chunks_at<O: Send>(out: &mut [O], g: impl Fn(&mut [O], usize) + Sync) {
     let (p, split) = probe(out.len(), |p| g(&mut out[..p], 0));
     let out = &mut out[p..];
@@ -204,18 +199,7 @@ pub fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], f: im
 pub fn zip_chunks<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O], g: impl Fn(&mut [O], &[A], &[B]) + Sync) {
     let n = out.len();
     assert!(a.len() == n && b.len() == n, "zip_chunks: operand lengths {} and {} differ from {}", a.len(), b.len(), n);
-    let (p, split) = probe(n, |p| g(&mut out[..p], &a[..p], &b[..p]));
-    let (out, a, b) = (&mut out[p..], &a[p..], &b[p..]);
-    if split {
-        pool().install(|| {
-            out.par_chunks_mut(CHUNK)
-                .zip(a.par_chunks(CHUNK))
-                .zip(b.par_chunks(CHUNK))
-                .for_each(|((o, a), b)| g(o, a, b))
-        });
-    } else {
-        g(out, a, b);
-    }
+    chunks_at(out, |o, i| g(o, &a[i..i + o.len()], &b[i..i + o.len()]));
 }
 
 /// [`map`], then the index of the first output row for which `bad` holds.
