@@ -452,7 +452,7 @@ def main(argv=None) -> int:
         "",
         "float32 is stored and returned as float32 and computed in float64 per element, rounded once "
         "(docs/conventions.md). compose and apply run their AVX2 + FMA build here "
-        f"(`rotkit.batch.simd_available()`: {_rk.simd_available()}): four elements per register, "
+        f"(`rotkit.simd_backend()`: {_rk.simd_backend()}): four elements per register, "
         "widened in registers (`crates/rotkit/src/batch/simd.rs`).",
         "",
         *f32,

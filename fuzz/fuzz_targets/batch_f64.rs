@@ -1,5 +1,5 @@
-//! Fuzz target: `check_batch_f64` (see fuzz/src/checks.rs): the float64 compose kernel,
-//! AVX2 path against the core's compensated product, bit for bit.
+//! Fuzz target: `check_batch::<f64>` (see fuzz/src/checks.rs): every float64 batch
+//! kernel against the scalar methods, on the portable and the SIMD backend.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -8,5 +8,5 @@ use libfuzzer_sys::fuzz_target;
 mod checks;
 
 fuzz_target!(|data: &[u8]| {
-    checks::check_batch_f64(data);
+    checks::check_batch::<f64>(data);
 });

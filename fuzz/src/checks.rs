@@ -47,7 +47,7 @@ impl<'a> Reader<'a> {
 }
 
 /// A float type the checks run over.
-pub trait F: Real<Wide = f64> {
+pub trait F: Real {
     fn read(r: &mut Reader) -> Self;
     fn f(self) -> f64 {
         self.to_f64().unwrap()
@@ -160,7 +160,7 @@ pub fn check_rotvec<T: F>(data: &[u8]) {
     let mut r = Reader::new(data);
     let v: [T; 3] = arr(&mut r);
     if finite(&v) {
-        let u = UnitQuaternion::from_rotvec(v);
+        let u = UnitQuaternion::from_rotvec(v).unwrap();
         assert_unit("from_rotvec", &v, u.quaternion());
         let back = u.to_rotvec();
         assert!(finite(&back), "to_rotvec(from_rotvec({v:?})) = {back:?}");
@@ -185,13 +185,13 @@ pub fn check_rotvec<T: F>(data: &[u8]) {
             // The kernels compute float32 in f64: against the core in f64 (in f32 the
             // core's own half angle is off by ~θ·2⁻²⁴).
             let b64 = UnitQuaternion::new_unchecked(Quaternion::from_xyzw(out[0].map(|x| x.f())));
-            let d = rot_dist(b64, UnitQuaternion::from_rotvec(v.map(|x| x.f()))) / T::eps().f();
+            let d = rot_dist(b64, UnitQuaternion::from_rotvec(v.map(|x| x.f())).unwrap()) / T::eps().f();
             assert!(d <= 4.0, "batch from_rotvec({v:?}) is {d} eps from the core's");
         }
         Err((i, e)) => assert!(i == 0 && !finite(&v), "batch from_rotvec({v:?}): {e}"),
     }
     if let Some(u) = some_rotation::<T>(&mut r) {
-        let back = UnitQuaternion::from_rotvec(u.to_rotvec());
+        let back = UnitQuaternion::from_rotvec(u.to_rotvec()).unwrap();
         let d = rot_dist(u, back) / T::eps().f();
         assert!(d <= 16.0, "from_rotvec(to_rotvec({u:?})) is {d} eps off");
     }
@@ -203,7 +203,7 @@ pub fn check_mrp<T: F>(data: &[u8]) {
     let mut r = Reader::new(data);
     let p: [T; 3] = arr(&mut r);
     if finite(&p) {
-        let u = UnitQuaternion::from_mrp(p);
+        let u = UnitQuaternion::from_mrp(p).unwrap();
         assert_unit("from_mrp", &p, u.quaternion());
     }
     if let Some(u) = some_rotation::<T>(&mut r) {
@@ -211,7 +211,7 @@ pub fn check_mrp<T: F>(data: &[u8]) {
         assert!(finite(&m), "to_mrp({u:?}) = {m:?}");
         let n: f64 = m.iter().map(|x| x.f() * x.f()).sum::<f64>().sqrt();
         assert!(n <= 1.0 + 4.0 * T::eps().f(), "|mrp| = {n} > 1");
-        let back = UnitQuaternion::from_mrp(m);
+        let back = UnitQuaternion::from_mrp(m).unwrap();
         let d = rot_dist(u, back) / T::eps().f();
         assert!(d <= 16.0, "from_mrp(to_mrp({u:?})) is {d} eps off");
     }
@@ -229,7 +229,7 @@ pub fn check_euler<T: F>(data: &[u8]) {
     let seq = EulerSeq::parse(&s).expect("a valid sequence");
     let a: [T; 3] = arr(&mut r);
     if finite(&a) {
-        assert_unit(&format!("from_euler {s}"), &a, seq.to_rotation(&a).quaternion());
+        assert_unit(&format!("from_euler {s}"), &a, seq.to_rotation(&a).unwrap().quaternion());
     }
     if let Some(u) = some_rotation::<T>(&mut r) {
         let (ang, _locked) = seq.from_rotation(u).expect("3 axes");
@@ -238,7 +238,7 @@ pub fn check_euler<T: F>(data: &[u8]) {
         let (lo, hi) = if seq.is_proper() { (0.0, pi) } else { (-pi / 2.0, pi / 2.0) };
         assert!(ang[0].f().abs() <= pi && ang[2].f().abs() <= pi, "{s}: outer angles {ang:?}");
         assert!(ang[1].f() >= lo - 4.0 * T::eps().f() && ang[1].f() <= hi, "{s}: middle angle {ang:?}");
-        let back = seq.to_rotation(&ang);
+        let back = seq.to_rotation(&ang).unwrap();
         let d = rot_dist(u, back) / T::eps().f();
         assert!(d <= 16.0, "{s}: from_euler(as_euler({u:?})) is {d} eps off");
         // The batch kernel (its own atan2, the double-angle middle angle, AVX2 where
@@ -249,7 +249,7 @@ pub fn check_euler<T: F>(data: &[u8]) {
         assert!(finite(&b), "{s}: batch as_euler({u:?}) = {b:?}");
         assert!(b[0].f().abs() <= pi && b[2].f().abs() <= pi, "{s}: batch outer angles {b:?}");
         assert!(b[1].f() >= lo - 4.0 * T::eps().f() && b[1].f() <= hi, "{s}: batch middle angle {b:?}");
-        let d = rot_dist(u, seq.to_rotation(&b)) / T::eps().f();
+        let d = rot_dist(u, seq.to_rotation(&b).unwrap()) / T::eps().f();
         assert!(d <= 16.0, "{s}: from_euler(batch as_euler({u:?})) is {d} eps off");
     }
 }
@@ -383,25 +383,26 @@ pub fn check_davenport<T: F>(data: &[u8]) {
     }
 }
 
-/// The float32 batch kernels (`rotkit::batch::so3`): `from_quat`, then `compose` and
-/// `apply` both ways, on up to 11 rows (so the AVX2 blocks of four and the padded tail
-/// both run). Equal lengths take the AVX2 path where the CPU has it; a length-1 operand
-/// against two copies takes the portable loop. For any input: no panic; `from_quat`
-/// errs exactly on a zero or non-finite row and stores unit rows (within 4 eps); the
-/// two paths of `compose` give unit results that agree to an ulp; `apply` errs exactly
-/// when the portable path's result is not finite, and otherwise the two agree to an
-/// ulp of `|v|`; `to_euler` (float32 data in f64, with the float32 lock band) gives finite
-/// angles in range that `from_euler` turns back into the same rotation within 4 eps.
-const T32_EPS: f64 = f32::EPSILON as f64;
-
-pub fn check_batch_f32(data: &[u8]) {
+/// The batch kernels (`rotkit::batch::so3`) on up to 11 rows (so the SIMD blocks of
+/// four and the padded tail both run), for any input: no panic; `from_quat` errs
+/// exactly on a zero or non-finite row and stores unit rows (within 4 eps); and every
+/// kernel of the stored rotations (compose and apply with and without broadcasting,
+/// the matrix, Euler angles, slerp, powers, rotation vectors) gives, on the portable
+/// backend and on the CPU's SIMD one, the same bits as the scalar method applied to
+/// each row, `apply` and `from_rotvec` erring at the same first row.
+pub fn check_batch<T: F>(data: &[u8]) {
+    use rotkit::batch::dispatch::{set_backend, Backend};
     use rotkit::batch::so3;
     let mut r = Reader::new(data);
     let n = 1 + (r.byte() % 11) as usize;
-    let raw: Vec<[f32; 4]> = (0..n).map(|_| arr(&mut r)).collect();
-    let vs: Vec<[f32; 3]> = (0..n).map(|_| arr(&mut r)).collect();
-    let mut q = vec![[0.0f32; 4]; n];
-    let bad = raw.iter().position(|q| !finite(q) || q.iter().all(|x| *x == 0.0));
+    let raw: Vec<[T; 4]> = (0..n).map(|_| arr(&mut r)).collect();
+    let vs: Vec<[T; 3]> = (0..n).map(|_| arr(&mut r)).collect();
+    let t: Vec<T> = (0..n).map(|_| T::read(&mut r)).collect();
+    let si = (r.byte() % 24) as usize;
+    let s = if si < 12 { SEQS[si].to_string() } else { SEQS[si - 12].to_lowercase() };
+    let seq = EulerSeq::parse(&s).expect("a valid sequence");
+    let mut q = vec![[T::zero(); 4]; n];
+    let bad = raw.iter().position(|q| !finite(q) || q.iter().all(|x| *x == T::zero()));
     match so3::from_quat(&raw, false, &mut q) {
         Ok(()) => assert!(bad.is_none(), "from_quat accepted {:?}", raw[bad.unwrap()]),
         Err((i, _)) => {
@@ -413,125 +414,82 @@ pub fn check_batch_f32(data: &[u8]) {
         let e = unit_err(u);
         assert!(finite(u) && e <= 4.0, "from_quat row {i}: {:?} -> {u:?}, |norm - 1| = {e} eps", raw[i]);
     }
-    // The normalized rows `as_quat` returns: the core's `q/|q|` in f64 (a square root
-    // and a division), rounded, to an ulp; equal to the stored row wherever that was
-    // normalized; and the flag set exactly when some row differs from the stored one.
-    let mut stored = vec![[0.0f32; 4]; n];
-    let mut nb = vec![std::mem::MaybeUninit::<[f32; 4]>::uninit(); n];
-    let differs = so3::from_quat_and_normalized(&raw, false, &mut stored, &mut nb).expect("checked above");
-    assert_eq!(stored, q, "from_quat_and_normalized stores what from_quat stores");
-    // SAFETY: the kernel writes every row.
-    let nz: Vec<[f32; 4]> = nb.iter().map(|v| unsafe { v.assume_init() }).collect();
+    // The normalized rows `as_quat` returns: the scalar `q/|q|` rounded, to an ulp of it
+    // (two Newton steps where the row was kept as given); the flag set exactly when some
+    // row differs from the stored one.
+    let mut stored = vec![[T::zero(); 4]; n];
+    let mut nz = vec![[T::zero(); 4]; n];
+    let differs = so3::from_quat_and_normalized(&raw, false, &mut stored, &mut nz).expect("checked above");
+    assert!(stored == q, "from_quat_and_normalized stores what from_quat stores");
     for i in 0..n {
-        let u = UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i].map(f64::from))).expect("checked above");
-        let want = u.quaternion().to_xyzw().map(|x| x as f32);
+        let want = UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).expect("checked above").to_xyzw();
         for k in 0..4 {
-            let d = (f64::from(nz[i][k]) - f64::from(want[k])).abs();
-            assert!(d <= f64::from(f32::EPSILON) * f64::from(want[k].abs()).max(f64::from(f32::MIN_POSITIVE)), "normalized row {i}: {:?} against {want:?}", nz[i]);
-        }
-        if q[i] != raw[i] {
-            assert_eq!(nz[i], q[i], "row {i} was stored normalized");
+            let d = (nz[i][k].f() - want[k].f()).abs();
+            assert!(d <= T::eps().f() * want[k].f().abs().max(T::min_positive_value().f()), "normalized row {i}: {:?} against {want:?}", nz[i]);
         }
     }
     assert_eq!(differs, nz != q, "the flag of from_quat_and_normalized");
-    let ulp = |x: f64| f64::from(f32::EPSILON) * x.abs().max(f64::from(f32::MIN_POSITIVE));
-    let b: Vec<[f32; 4]> = q.iter().rev().copied().collect();
-    let mut fast = vec![[0.0f32; 4]; n];
-    so3::compose(&q, &b, &mut fast);
-    for i in 0..n {
-        let mut slow = [[0.0f32; 4]; 2];
-        so3::compose(&q[i..=i], &[b[i], b[i]], &mut slow);
-        let e = unit_err(&fast[i]);
-        assert!(finite(&fast[i]) && e <= 4.0, "compose row {i}: {:?} -> |norm - 1| = {e} eps", fast[i]);
-        for k in 0..4 {
-            let d = (f64::from(fast[i][k]) - f64::from(slow[0][k])).abs();
-            assert!(d <= ulp(1.0), "compose row {i}: {:?} (AVX2) against {:?} (portable)", fast[i], slow[0]);
-        }
-    }
-    // Euler angles of the float32 rotations, computed in f64 (with the float32 lock band)
-    // and rounded: finite, in range, and back to the same rotation within 4 eps.
-    let si = (r.byte() % 24) as usize;
-    let s = if si < 12 { SEQS[si].to_string() } else { SEQS[si - 12].to_lowercase() };
-    let seq = EulerSeq::parse(&s).expect("a valid sequence");
-    let mut ang = vec![[0.0f32; 3]; n];
-    so3::to_euler(&seq, &q, &mut ang).expect("3 axes");
-    let mut back = vec![[0.0f32; 4]; n];
-    so3::from_euler(&seq, ang.as_flattened(), &mut back).expect("finite angles");
-    for i in 0..n {
-        let pi = std::f64::consts::PI * (1.0 + 4.0 * f64::from(f32::EPSILON));
-        assert!(finite(&ang[i]) && ang[i].iter().all(|a| f64::from(*a).abs() <= pi), "{s}: as_euler({:?}) = {:?}", q[i], ang[i]);
-        let u = |x: &[f32; 4]| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*x));
-        let d = rot_dist(u(&q[i]), u(&back[i])) / T32_EPS;
-        assert!(d <= 4.0, "{s}: from_euler(as_euler({:?})) = {:?} via {:?} is {d} eps off", q[i], back[i], ang[i]);
-    }
-    for inverse in [false, true] {
-        let mut fast = vec![[0.0f32; 3]; n];
-        let got = so3::apply(&q, &vs, inverse, &mut fast);
-        let mut first_bad = None;
-        for i in 0..n {
-            let mut slow = [[0.0f32; 3]; 2];
-            let one = so3::apply(&q[i..=i], &[vs[i], vs[i]], inverse, &mut slow);
-            if one.is_err() {
-                first_bad.get_or_insert(i);
-                continue;
-            }
-            if got.is_ok() {
-                let scale = vs[i].iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
-                for k in 0..3 {
-                    let d = (f64::from(fast[i][k]) - f64::from(slow[0][k])).abs();
-                    assert!(d <= 2.0 * ulp(scale), "apply row {i} (inverse {inverse}): {:?} (AVX2) against {:?} (portable), v = {:?}", fast[i], slow[0], vs[i]);
-                }
-            }
-        }
-        match (got, first_bad) {
-            (Ok(()), None) => {}
-            (Err((i, _)), Some(j)) => assert_eq!(i, j, "apply (inverse {inverse}): first error at {i}, portable path at {j}"),
-            (g, f) => panic!("apply (inverse {inverse}): AVX2 path {g:?}, portable path's first error {f:?}, v = {vs:?}"),
-        }
-    }
-}
 
-/// The float64 compose kernel (`rotkit::batch::so3::compose`, AVX2 where the CPU has it)
-/// on up to 11 rows made unit by `from_quat`: equal lengths, and either side broadcast
-/// from length 1, each equal bit for bit to the core's `UnitQuaternion * UnitQuaternion`
-/// (the compensated product) on every row, and unit within 4 eps.
-pub fn check_batch_f64(data: &[u8]) {
-    use rotkit::batch::so3;
-    let mut r = Reader::new(data);
-    let n = 1 + (r.byte() % 11) as usize;
-    let raw: Vec<[f64; 4]> = (0..n).map(|_| arr(&mut r)).collect();
-    let mut q = vec![[0.0f64; 4]; n];
-    if so3::from_quat(&raw, false, &mut q).is_err() {
-        return;
-    }
-    let b: Vec<[f64; 4]> = q.iter().rev().copied().collect();
-    let unit = |a: &[f64; 4]| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a));
-    let core = |a: &[f64; 4], b: &[f64; 4]| (unit(a) * unit(b)).quaternion().to_xyzw();
-    let mut out = vec![[0.0f64; 4]; n];
-    so3::compose(&q, &b, &mut out);
-    for i in 0..n {
-        assert_eq!(out[i], core(&q[i], &b[i]), "compose row {i}: {:?} * {:?}", q[i], b[i]);
-        let e = unit_err(&out[i]);
-        assert!(e <= 4.0, "compose row {i}: {:?} -> |norm - 1| = {e} eps", out[i]);
-    }
-    so3::compose(&q[..1], &b, &mut out);
-    assert!((0..n).all(|i| out[i] == core(&q[0], &b[i])), "compose broadcast a: {:?} * {b:?}", q[0]);
-    so3::compose(&q, &b[..1], &mut out);
-    assert!((0..n).all(|i| out[i] == core(&q[i], &b[0])), "compose broadcast b: {q:?} * {:?}", b[0]);
-    // slerp: its series against the core's libm form, unit, and broadcast as copies.
-    let t: Vec<f64> = (0..n).map(|_| r.f64()).filter(|t| t.is_finite() && t.abs() <= 1e6).collect();
-    if t.len() == n {
-        so3::slerp(&q, &b, &t, &mut out);
-        for i in 0..n {
-            let want = unit(&q[i]).slerp(unit(&b[i]), t[i]);
-            let d = rot_dist(unit(&out[i]), want) / f64::EPSILON;
-            assert!(d <= 16.0 * t[i].abs().max(1.0), "slerp row {i}: {:?} {:?} at {}: {d} eps from the core", q[i], b[i], t[i]);
-            let e = unit_err(&out[i]);
-            assert!(e <= 4.0, "slerp row {i}: |norm - 1| = {e} eps");
+    let b: Vec<[T; 4]> = q.iter().rev().copied().collect();
+    let unit = |a: &[T; 4]| UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a));
+    let bits = |v: &[T]| -> Vec<u64> { v.iter().map(|x| if x.is_nan() { u64::MAX } else { x.f().to_bits() }).collect() };
+    // Every kernel's rows, and the same from the scalar methods.
+    let run = || -> Vec<(String, Vec<u64>)> {
+        let mut got = Vec::new();
+        let mut o4 = vec![[T::zero(); 4]; n];
+        for (name, x, y) in [("compose", &q[..], &b[..]), ("compose 1", &q[..1], &b[..]), ("compose 2", &q[..], &b[..1])] {
+            so3::compose(x, y, &mut o4);
+            let want: Vec<[T; 4]> = (0..n).map(|i| (unit(&x[i.min(x.len() - 1)]) * unit(&y[i.min(y.len() - 1)])).to_xyzw()).collect();
+            assert_eq!(bits(o4.as_flattened()), bits(want.as_flattened()), "{name}: {x:?} {y:?}");
+            got.push((name.to_string(), bits(o4.as_flattened())));
         }
-        let mut full = vec![[0.0f64; 4]; n];
-        so3::slerp(&q[..1], &b, &t[..1], &mut out);
-        so3::slerp(&vec![q[0]; n], &b, &vec![t[0]; n], &mut full);
-        assert_eq!(out, full, "slerp broadcast a, t");
-    }
+        for inverse in [false, true] {
+            let mut o3 = vec![[T::zero(); 3]; n];
+            let res = so3::apply(&q, &vs, inverse, &mut o3);
+            let want: Vec<[T; 3]> = (0..n).map(|i| if inverse { unit(&q[i]).inverse_rotate(vs[i]) } else { unit(&q[i]).rotate(vs[i]) }).collect();
+            let first_bad = want.iter().position(|w| !finite(w));
+            match (res, first_bad) {
+                (Ok(()), None) => assert_eq!(bits(o3.as_flattened()), bits(want.as_flattened()), "apply (inverse {inverse}) of {vs:?}"),
+                (Err((i, _)), Some(j)) => assert_eq!(i, j, "apply (inverse {inverse}): first error at {i}, the scalar method's at {j}"),
+                (g, f) => panic!("apply (inverse {inverse}): {g:?} where the scalar method's first bad row is {f:?}, v = {vs:?}"),
+            }
+            got.push((format!("apply {inverse}"), bits(o3.as_flattened())));
+        }
+        let mut m = vec![[T::zero(); 9]; n];
+        so3::to_matrix(&q, &mut m);
+        let want: Vec<[T; 9]> = q.iter().map(|a| unit(a).to_matrix().as_flattened().try_into().expect("nine")).collect();
+        assert_eq!(bits(m.as_flattened()), bits(want.as_flattened()), "to_matrix");
+        got.push(("to_matrix".into(), bits(m.as_flattened())));
+        let mut ang = vec![[T::zero(); 3]; n];
+        so3::to_euler(&seq, &q, &mut ang).expect("3 axes");
+        let want: Vec<[T; 3]> = q.iter().map(|a| unit(a).to_euler(seq).expect("3 axes")).collect();
+        assert_eq!(bits(ang.as_flattened()), bits(want.as_flattened()), "{s}: to_euler");
+        got.push(("to_euler".into(), bits(ang.as_flattened())));
+        so3::slerp(&q, &b, &t, &mut o4);
+        let want: Vec<[T; 4]> = (0..n).map(|i| unit(&q[i]).slerp(unit(&b[i]), t[i]).to_xyzw()).collect();
+        assert_eq!(bits(o4.as_flattened()), bits(want.as_flattened()), "slerp at {t:?}");
+        got.push(("slerp".into(), bits(o4.as_flattened())));
+        so3::powf(&q, &t, &mut o4);
+        let want: Vec<[T; 4]> = (0..n).map(|i| unit(&q[i]).powf(t[i]).to_xyzw()).collect();
+        assert_eq!(bits(o4.as_flattened()), bits(want.as_flattened()), "powf at {t:?}");
+        got.push(("powf".into(), bits(o4.as_flattened())));
+        match so3::from_rotvec(&vs, &mut o4) {
+            Ok(()) => {
+                let want: Vec<[T; 4]> = vs.iter().map(|v| UnitQuaternion::from_rotvec(*v).expect("finite").to_xyzw()).collect();
+                assert_eq!(bits(o4.as_flattened()), bits(want.as_flattened()), "from_rotvec of {vs:?}");
+                for (i, u) in o4.iter().enumerate() {
+                    assert!(unit_err(u) <= 4.0, "from_rotvec row {i}: {:?} -> {u:?}", vs[i]);
+                }
+                got.push(("from_rotvec".into(), bits(o4.as_flattened())));
+            }
+            Err((i, _)) => assert_eq!(Some(i), vs.iter().position(|v| !finite(v)), "from_rotvec erred at {i} for {vs:?}"),
+        }
+        got
+    };
+    let best = Backend::best();
+    set_backend(Backend::Portable).expect("always available");
+    let portable = run();
+    set_backend(best).expect("detected");
+    let simd = run();
+    assert_eq!(portable, simd, "the portable and the {best} backend differ");
 }

@@ -9,7 +9,7 @@ are scalar-last like scipy unless ``scalar_first=True``; Euler sequences in uppe
 case are intrinsic, lower case extrinsic; radians unless ``degrees=True``.
 """
 
-from ._rotkit import get_num_threads, set_num_threads
+from ._rotkit import get_num_threads, set_num_threads, simd_backend
 from .exceptions import GimbalLockWarning
 from .quaternion import Quaternion
 from .rotation import Rotation
@@ -27,6 +27,7 @@ __all__ = [
     "get_num_threads",
     "nlerp",
     "set_num_threads",
+    "simd_backend",
     "squad",
 ]
 

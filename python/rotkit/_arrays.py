@@ -85,6 +85,22 @@ def broadcast_pair(a: np.ndarray, b: np.ndarray, ka: int, kb: int, names: tuple[
     return fa, fb, shape
 
 
+def broadcast_rows(arrays, ks, names):
+    """Any number of batches as `(n|1, k)` flat arrays, then the result's batch shape:
+    [`broadcast_pair`][] for three operands and more."""
+    shapes = [a.shape[:-1] for a in arrays]
+    try:
+        shape = np.broadcast_shapes(*shapes)
+    except ValueError:
+        said = " and ".join(f"{n} with batch shape {s}" for n, s in zip(names, shapes))
+        raise ValueError(f"{said} do not broadcast") from None
+    out = []
+    for a, k, s in zip(arrays, ks, shapes):
+        one = (int(np.prod(s)) if s else 1) == 1
+        out.append(flat(a, k) if one or s == shape else flat(np.broadcast_to(a, shape + (k,)), k))
+    return (*out, shape)
+
+
 def angles_in(x, name: str, degrees: bool) -> np.ndarray:
     a = as_real(x, name)
     if degrees:

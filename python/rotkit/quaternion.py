@@ -290,8 +290,8 @@ class Quaternion(_rk._QuaternionBase):
         return r[()] if r.ndim == 0 else r
 
     def norm2(self) -> np.ndarray:
-        """``|q|² = q q*``."""
-        r = np.einsum("...i,...i->...", self._q, self._q)
+        """``|q|² = q q*``, summed ``((x² + y²) + z²) + w²`` in f64 and rounded once."""
+        r = self._unary(_rk.quat_norm2, 1)
         return r[()] if r.ndim == 0 else r
 
     def dot(self, other: "Quaternion") -> np.ndarray:
@@ -299,7 +299,7 @@ class Quaternion(_rk._QuaternionBase):
         if not isinstance(other, Quaternion):
             raise TypeError(f"other must be a Quaternion, got {type(other).__name__}")
         a, b, shape = self._pair(other)
-        return np.einsum("ij,ij->i", *np.broadcast_arrays(a, b)).reshape(shape)[()]
+        return _rk.quat_dot(a, b).reshape(shape)[()]
 
     def inv(self) -> "Quaternion":
         """``q⁻¹ = q*/|q|²``; ValueError for a zero or non-finite quaternion."""

@@ -224,27 +224,21 @@ class Rotation(_rk._RotationBase):
         """From Davenport angles about ``axes`` (shape ``(3, 3)``, each row an axis; consecutive
         axes orthogonal), ``order`` ``'e'``/``'extrinsic'`` or ``'i'``/``'intrinsic'``."""
         intrinsic = _order(order)
-        ax = _davenport_axes(axes)
-        n = ax.shape[-2]
+        ax, n = _davenport_axes(axes)
         a = angles_in(angles, "angles", degrees)
         if a.ndim == 0:
             a = a.reshape(1)
         try:
-            np.broadcast_shapes(ax.shape[:-1], a.shape)
+            np.broadcast_shapes(ax.shape[:-2] + (n,), a.shape)
             ok = a.shape[-1] == n
         except ValueError:
             ok = False
         if not ok:
-            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
+            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape[:-2] + (n, 3)} axes.")
         check_finite(a, "angles")
-        # Pad to three axes with zero angles: a zero turn about any axis is the identity.
+        # Zero angles about the axes that complete the frame: a zero turn is the identity.
         dt = common_dtype(ax, a)
         if n < 3:
-            pad_axes = np.zeros(ax.shape[:-2] + (3, 3), dtype=dt)
-            pad_axes[..., :n, :] = ax
-            for i in range(n, 3):
-                pad_axes[..., i, :] = _any_orthogonal(pad_axes[..., i - 1, :])
-            ax = pad_axes
             a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - n,), dtype=a.dtype)], axis=-1)
         fa, fb, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), a.astype(dt, copy=False), 9, 3, ("axes", "angles"))
         return _wrap(_rk.so3_from_davenport(fa, intrinsic, fb).reshape(shape + (4,)))
@@ -348,9 +342,9 @@ class Rotation(_rk._RotationBase):
     def as_davenport(self, axes, order: str, degrees: bool = False, *, suppress_warnings: bool = False) -> np.ndarray:
         """Davenport angles about ``axes`` (shape ``(3, 3)``, consecutive axes orthogonal)."""
         intrinsic = _order(order)
-        ax = _davenport_axes(axes)
-        if ax.shape[-2] != 3:
-            raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+        ax, n = _davenport_axes(axes)
+        if n != 3:
+            raise ValueError(f"Expected 3 axes, got {ax.shape[:-2] + (n, 3)}.")
         q = self._quat
         dt = q.dtype
         fa, fq, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), q, 9, 4, ("axes", "rotations"))
@@ -655,30 +649,19 @@ def _order(order) -> bool:
     )
 
 
-def _davenport_axes(axes) -> np.ndarray:
+def _davenport_axes(axes) -> tuple[np.ndarray, int]:
+    """Axes ``(..., n, 3)`` (n = 1 to 3) as ``(..., 3, 3)`` unit rows, consecutive ones
+    orthogonal, completed to three by the core (``rotkit::euler::davenport_frame``), and n."""
     ax = as_real(axes, "axes")
     if ax.ndim == 1:
         ax = ax[None, :]
     if ax.shape[-1] != 3:
         raise ValueError("Axes must be vectors of length 3.")
-    if ax.shape[-2] < 1 or ax.shape[-2] > 3:
-        raise ValueError(f"Expected up to 3 axes, got {ax.shape[-2]}")
-    n = np.linalg.norm(ax, axis=-1, keepdims=True)
-    if not np.all(np.isfinite(ax)) or np.any(n == 0):
-        raise ValueError("axes must be finite, non-zero vectors")
-    ax = ax / n
-    for i in range(ax.shape[-2] - 1):
-        if np.any(np.abs(np.einsum("...i,...i->...", ax[..., i, :], ax[..., i + 1, :])) >= 1e-7):
-            raise ValueError("Consecutive axes must be orthogonal.")
-    return ax
-
-
-def _any_orthogonal(v: np.ndarray) -> np.ndarray:
-    e = np.zeros_like(v)
-    idx = np.argmin(np.abs(v), axis=-1)
-    np.put_along_axis(e, idx[..., None], 1.0, axis=-1)
-    c = np.cross(v, e)
-    return c / np.linalg.norm(c, axis=-1, keepdims=True)
+    n = ax.shape[-2]
+    if n < 1 or n > 3:
+        raise ValueError(f"Expected up to 3 axes, got {n}")
+    frames = _rk.so3_davenport_axes(flat(ax.reshape(ax.shape[:-2] + (3 * n,)), 3 * n), n)
+    return frames.reshape(ax.shape[:-2] + (3, 3)), n
 
 
 def _check_out(out, shape, dtype) -> None:

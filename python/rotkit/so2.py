@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
+from ._arrays import angles_in, angles_out, as_real, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
 
 __all__ = ["Rotation2D", "complex_matrix"]
 
@@ -159,9 +159,7 @@ class Rotation2D:
 
     def inv(self) -> "Rotation2D":
         """The inverse rotation (the conjugate)."""
-        z = self._z.copy()
-        z[..., 1] = -z[..., 1]
-        return _wrap(z)
+        return _wrap(_rk.so2_inverse(flat(self._z, 2)).reshape(self._z.shape))
 
     def __pow__(self, t, modulus=None) -> "Rotation2D":
         """Rotation by ``t`` times the angle in (−π, π]."""
@@ -173,16 +171,28 @@ class Rotation2D:
         return _wrap(_rk.so2_powf(a, tt).reshape(shape + (2,)))
 
     def slerp(self, other: "Rotation2D", t) -> "Rotation2D":
-        """Interpolate along the shorter arc: ``t = 0`` gives ``self``, ``t = 1`` gives ``other``."""
+        """Interpolate along the shorter arc: ``t = 0`` gives ``self``, ``t = 1`` gives ``other``.
+
+        Broadcasts ``self``, ``other`` and ``t``; at exactly opposite rotations the turn is
+        counter-clockwise."""
         if not isinstance(other, Rotation2D):
             raise TypeError(f"other must be a Rotation2D, got {type(other).__name__}")
-        return self * ((self.inv() * other) ** t)
+        dt = common_dtype(self._z, other._z)
+        t = as_real(t, "t").astype(dt, copy=False)
+        _finite(t, "t")
+        a, b, tt, shape = broadcast_rows(
+            [self._z.astype(dt, copy=False), other._z.astype(dt, copy=False), t[..., None]], [2, 2, 1], ("self", "other", "t")
+        )
+        return _wrap(_rk.so2_slerp(a, b, tt).reshape(shape + (2,)))
 
     def angle_to(self, other: "Rotation2D") -> np.ndarray:
         """The unsigned angle between the rotations, in [0, π]."""
         if not isinstance(other, Rotation2D):
             raise TypeError(f"other must be a Rotation2D, got {type(other).__name__}")
-        return np.abs((self.inv() * other).as_angle())
+        dt = common_dtype(self._z, other._z)
+        a, b, shape = broadcast_pair(self._z.astype(dt, copy=False), other._z.astype(dt, copy=False), 2, 2, ("self", "other"))
+        r = _rk.so2_angle_to(a, b).reshape(shape)
+        return r[()] if r.ndim == 0 else r
 
     # ------------------------------------------------------------------ container
     @property

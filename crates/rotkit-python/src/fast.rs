@@ -168,9 +168,7 @@ fn one_matrix<'py, T: crate::marshal::Float>(m: &Bound<'py, PyAny>) -> PyResult<
         }
     };
     let mut out = [[T::zero(); 4]];
-    rotkit::batch::so3::from_matrix(&[row], &mut out)
-        .map_err(crate::so3::matrix_error)
-        .map_err(|e| crate::errors::batch_error("matrix", e))?;
+    rotkit::batch::so3::from_matrix(&[row], &mut out).map_err(|e| crate::errors::batch_error("matrix", e))?;
     Ok(numpy::PyArray1::from_slice(py, &out[0]).into_any())
 }
 

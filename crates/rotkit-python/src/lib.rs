@@ -36,8 +36,7 @@ fn set_num_threads(n: &Bound<'_, PyAny>) -> PyResult<()> {
             "n must be a positive number of threads; got {v}"
         )));
     }
-    rotkit::batch::set_num_threads(usize::try_from(v).unwrap_or(usize::MAX).min(1024))
-        .map_err(|e| errors::value_error("n", None, e))
+    rotkit::batch::set_num_threads(usize::try_from(v).unwrap_or(usize::MAX)).map_err(|e| errors::value_error("n", None, e))
 }
 
 /// The number of threads the batch kernels use.
@@ -46,10 +45,21 @@ fn get_num_threads() -> usize {
     rotkit::batch::num_threads()
 }
 
-/// Whether the float32 compose and apply kernels run their AVX2 + FMA build on this CPU.
+/// The backend the batch kernels run on: ``"avx2+fma"``, ``"neon"`` or ``"portable"``
+/// (``ROTKIT_SIMD=portable`` asks for the last; results are the same bits on every one).
 #[pyfunction]
-fn simd_available() -> bool {
-    rotkit::batch::simd_available()
+fn simd_backend() -> &'static str {
+    rotkit::batch::dispatch::backend().name()
+}
+
+/// Runs later kernels on the backend ``name`` (``"portable"``, or the one
+/// :func:`simd_backend` reported): for comparing backends in tests, not an API.
+#[pyfunction]
+fn _set_simd_backend(name: &str) -> PyResult<()> {
+    use rotkit::batch::dispatch::{set_backend, Backend};
+    let b = [Backend::Portable, Backend::Avx2Fma, Backend::Neon].into_iter().find(|b| b.name() == name);
+    let b = b.ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("name must be 'portable', 'avx2+fma' or 'neon'; got {name:?}")))?;
+    set_backend(b).map_err(|e| errors::value_error("name", None, e))
 }
 
 /// `atan2(y, x)` of `(n, 2)` float64 rows `[y, x]` by the kernels' own `atan2`
@@ -60,12 +70,15 @@ fn simd_available() -> bool {
 #[pyo3(signature = (yx, upper=None))]
 fn _atan2<'py>(py: Python<'py>, yx: &Bound<'py, PyAny>, upper: Option<bool>) -> PyResult<Bound<'py, PyAny>> {
     marshal::try_unary::<f64, 2, 1>(py, "yx", yx, |i, o| {
+        use rotkit::batch::special::{atan2_slice, Atan2};
         let (y, x): (Vec<f64>, Vec<f64>) = i.iter().map(|r| (r[0], r[1])).unzip();
         let mut t = vec![0.0; i.len()];
-        match upper {
-            None => rotkit::batch::vmath::atan2_slice(&y, &x, &mut t)?,
-            Some(offset) => rotkit::batch::vmath::atan2_upper_slice(&y, &x, offset, &mut t)?,
-        }
+        let which = match upper {
+            None => Atan2::Signed,
+            Some(true) => Atan2::LessHalfPi,
+            Some(false) => Atan2::NonNegative,
+        };
+        atan2_slice(&y, &x, which, &mut t)?;
         for (o, t) in o.iter_mut().zip(t) {
             o[0] = t;
         }
@@ -77,7 +90,8 @@ fn _atan2<'py>(py: Python<'py>, yx: &Bound<'py, PyAny>, upper: Option<bool>) -> 
 fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
-    m.add_function(wrap_pyfunction!(simd_available, m)?)?;
+    m.add_function(wrap_pyfunction!(simd_backend, m)?)?;
+    m.add_function(wrap_pyfunction!(_set_simd_backend, m)?)?;
     m.add_function(wrap_pyfunction!(_atan2, m)?)?;
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
     m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;

@@ -91,7 +91,7 @@ pub fn is_f32(a: &Bound<'_, PyAny>) -> bool {
 }
 
 /// The float types the bindings accept.
-pub trait Float: rotkit::Real<Wide = f64> + Element {}
+pub trait Float: rotkit::Real + Element {}
 impl Float for f32 {}
 impl Float for f64 {}
 

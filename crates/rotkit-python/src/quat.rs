@@ -25,6 +25,12 @@ fn conj<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound
 fn norm<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     unary::<T, 4, 1>(py, "q", a, |i, o| k::norm_wxyz(i, o.as_flattened_mut()))
 }
+fn norm2<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    unary::<T, 4, 1>(py, "q", a, |i, o| k::norm2_wxyz(i, o.as_flattened_mut()))
+}
+fn dot<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    binary::<T, 4, 4, 1>(py, ("p", a), ("q", b), |a, b, o| k::dot_wxyz(a, b, o.as_flattened_mut()))
+}
 fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 4, 4>(py, "q", a, k::inverse_wxyz)
 }
@@ -64,6 +70,8 @@ macro_rules! quaternion_fn {
 quaternion_fn!(quat_mul, mul, (p, q));
 quaternion_fn!(quat_conj, conj, (q));
 float_fn!(quat_norm, norm, (q));
+float_fn!(quat_norm2, norm2, (q));
+float_fn!(quat_dot, dot, (p, q));
 float_fn!(quat_inverse, inverse, (q));
 float_fn!(quat_normalize, normalize, (q));
 float_fn!(quat_exp, exp, (q));
@@ -87,6 +95,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quat_mul, m)?)?;
     m.add_function(wrap_pyfunction!(quat_conj, m)?)?;
     m.add_function(wrap_pyfunction!(quat_norm, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_norm2, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_dot, m)?)?;
     m.add_function(wrap_pyfunction!(quat_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(quat_normalize, m)?)?;
     m.add_function(wrap_pyfunction!(quat_exp, m)?)?;

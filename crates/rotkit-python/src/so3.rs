@@ -18,18 +18,7 @@ fn inverse<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bo
     unary::<T, 4, 4>(py, "quat", a, k::inverse)
 }
 fn from_matrix<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    // scipy's wording, which its own tests match on, in front of the core's message.
-    try_unary::<T, 9, 4>(py, "matrix", a, |m, o| k::from_matrix(m, o).map_err(matrix_error))
-}
-/// scipy's wording for a reflection or singular matrix, in front of the core's message.
-pub(crate) fn matrix_error((i, e): (usize, rotkit::Error)) -> (usize, rotkit::Error) {
-    match e {
-        rotkit::Error::NotProperRotation { .. } => (
-            i,
-            rotkit::Error::Invalid(format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}: {e}")),
-        ),
-        e => (i, e),
-    }
+    try_unary::<T, 9, 4>(py, "matrix", a, k::from_matrix)
 }
 fn from_rotvec<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     try_unary::<T, 3, 4>(py, "rotvec", a, k::from_rotvec)
@@ -103,10 +92,9 @@ pub(crate) fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_
     let mut normalized: Vec<[f32; 4]> = Vec::new();
     let mut differs = false;
     let stored = try_unary::<f32, 4, 4>(py, "quat", q, |i, o| {
-        let mut buf = Vec::with_capacity(i.len());
-        differs = k::from_quat_and_normalized(i, scalar_first, o, &mut buf.spare_capacity_mut()[..i.len()])?;
-        // SAFETY: the kernel wrote every one of the first i.len() entries.
-        unsafe { buf.set_len(i.len()) };
+        // Zeroed by the allocator (calloc): the pages are cleared as they are first written.
+        let mut buf = vec![[0.0f32; 4]; i.len()];
+        differs = k::from_quat_and_normalized(i, scalar_first, o, &mut buf)?;
         normalized = buf;
         Ok(())
     })?
@@ -195,7 +183,12 @@ fn so3_to_matrix<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, out: Option<&Bound
 }
 
 fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
-    EulerSeq::parse(seq).map_err(|e| value_error("seq", None, e))
+    EulerSeq::parse(seq).map_err(|e| match e {
+        rotkit::Error::BadSequence(s) => {
+            pyo3::exceptions::PyValueError::new_err(format!("seq: {}", crate::errors::sequence_message(&s, Some(seq))))
+        }
+        e => value_error("seq", None, e),
+    })
 }
 
 /// Checks an Euler sequence; raises `ValueError` naming `seq` if it is not one.
@@ -280,6 +273,34 @@ fn so3_to_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: b
     }
 }
 
+/// `(m, 3 n)` Davenport axes (`n` = 1 to 3 per row) normalized, checked and completed to
+/// three per row: `(m, 9)`.
+#[pyfunction]
+fn so3_davenport_axes<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, n: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float, const K: usize, const N: usize>(py: Python<'py>, axes: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        try_unary::<T, K, 9>(py, "axes", axes, |i, o| {
+            let ax: &[[[T; 3]; N]] = i.as_flattened().as_chunks::<3>().0.as_chunks::<N>().0;
+            let out: &mut [[[T; 3]; 3]] = o.as_flattened_mut().as_chunks_mut::<3>().0.as_chunks_mut::<3>().0;
+            k::davenport_axes(ax, out)
+        })
+    }
+    macro_rules! by_n {
+        ($t:ty) => {
+            match n {
+                1 => imp::<$t, 3, 1>(py, axes),
+                2 => imp::<$t, 6, 2>(py, axes),
+                3 => imp::<$t, 9, 3>(py, axes),
+                _ => Err(pyo3::exceptions::PyValueError::new_err(format!("Expected up to 3 axes, got {n}"))),
+            }
+        };
+    }
+    if is_f32(axes) {
+        by_n!(f32)
+    } else {
+        by_n!(f64)
+    }
+}
+
 /// `[T; 9]` rows as three `[T; 3]` axes: the same bytes, reinterpreted by safe chunking.
 fn as_axes<T: Float>(ax: &[[T; 9]]) -> &[[[T; 3]; 3]] {
     // [[T; 3]; 3] has the size and alignment of [T; 9]; as_chunks on the flattened
@@ -349,6 +370,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(so3_to_euler, m)?)?;
     m.add_function(wrap_pyfunction!(so3_from_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(so3_to_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(so3_davenport_axes, m)?)?;
     m.add_function(wrap_pyfunction!(so3_slerp, m)?)?;
     Ok(())
 }

@@ -56,7 +56,14 @@ pub fn sym_eig<T: Real, const N: usize>(m: &[[T; N]; N]) -> ([T; N], [[T; N]; N]
     }
     // Sort ascending, carrying the vectors.
     let mut idx: [usize; N] = core::array::from_fn(|i| i);
-    idx.sort_by(|&i, &j| a[i][i].partial_cmp(&a[j][j]).unwrap_or(core::cmp::Ordering::Equal));
+    // Insertion sort (stable; `sort_by` needs an allocator): N is 3 or 4.
+    for i in 1..N {
+        let mut j = i;
+        while j > 0 && a[idx[j]][idx[j]] < a[idx[j - 1]][idx[j - 1]] {
+            idx.swap(j, j - 1);
+            j -= 1;
+        }
+    }
     let vals = core::array::from_fn(|i| a[idx[i]][idx[i]]);
     let mut vecs = [[T::zero(); N]; N];
     for (r, row) in vecs.iter_mut().enumerate() {

@@ -1,18 +1,18 @@
-//! The batch kernels are loops over the per-element formulas (DESIGN: "each formula is
-//! written once, per element"). So each kernel must equal, bit for bit, the element
-//! formula applied one at a time in `T::Wide` (f64) and rounded to `T` (the kernels
-//! compute float32 data in f64), on both sides of the parallel threshold, with
-//! length-1 operands broadcast, and a failing element reported by its index. The
-//! exceptions are the kernels with functions of their own where the core calls libm
-//! (`to_euler`'s `atan2`, `slerp`'s series): those equal the core's to a few roundings,
-//! and the core's bit for bit wherever they hand an element back to it.
+//! Each batch kernel is the scalar API applied row by row (DESIGN: "each formula is
+//! written once"): the kernels call the core's formulas, so every row must equal, bit
+//! for bit, the method of `UnitQuaternion`, `Quaternion` or `UnitComplex` applied to
+//! it, on both sides of the parallel threshold, with the tails of the SIMD blocks,
+//! with length-1 operands broadcast, and with a failing row reported by its index.
+//!
+//! `make test` runs this file on the SIMD backend and again with `ROTKIT_SIMD=portable`;
+//! `tests/backends.rs` compares the two in one process.
 
 mod common;
 
 use common::*;
+use num_complex::Complex;
 use rotkit::batch::{self, PAR_MIN};
-use rotkit::so3::mat_vec;
-use rotkit::{EulerSeq, Quaternion, Real, UnitQuaternion};
+use rotkit::{EulerSeq, Quaternion, Real, UnitComplex, UnitQuaternion};
 
 /// Fixed-seed inputs: splitmix64, so the test is the same on every run.
 struct Rng(u64);
@@ -31,183 +31,121 @@ impl Rng {
 /// timed probe's work threshold even for a 1 ns kernel), and not a multiple of a chunk.
 const BIG: usize = if PAR_MIN > (1 << 16) { PAR_MIN } else { 1 << 16 } + 4099;
 
-/// One element, a serial batch, and a parallel one.
-const SIZES: [usize; 3] = [1, 257, BIG];
+/// One row, the tails of a four-lane block, a serial batch and a parallel one.
+const SIZES: [usize; 8] = [1, 2, 3, 5, 7, 9, 257, BIG];
+
+/// Equal bits, NaN included (a NaN result must be the same NaN-ness on both sides).
+fn same<T: Real, const K: usize>(a: &[T; K], b: &[T; K]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x == y || (x.is_nan() && y.is_nan()))
+}
 
 macro_rules! batch_laws {
     ($T:ident) => {
         use super::*;
         type T = $T;
-        type W = <T as Real>::Wide;
-
-        /// Rounds a wide result to storage, as the kernels do.
-        fn st<const K: usize>(a: [W; K]) -> [T; K] {
-            a.map(T::narrow)
-        }
-        fn wd<const K: usize>(a: [T; K]) -> [W; K] {
-            a.map(T::widen)
-        }
-        fn sq(u: UnitQuaternion<W>) -> [T; 4] {
-            st(u.quaternion().to_xyzw())
-        }
 
         fn quats(n: usize, seed: u64) -> Vec<[T; 4]> {
             let mut r = Rng(seed);
             (0..n).map(|_| [r.next(), r.next(), r.next(), r.next()].map(T::c)).collect()
         }
 
-        /// Unit quaternions, `[x, y, z, w]`.
+        /// Unit quaternions, `[x, y, z, w]`, stored as the kernels store them.
         fn rotations(n: usize, seed: u64) -> Vec<[T; 4]> {
-            quats(n, seed).into_iter().map(|a| UnitQuaternion::try_new(Quaternion::from_xyzw(a)).unwrap().quaternion().to_xyzw()).collect()
+            quats(n, seed).into_iter().map(|a| UnitQuaternion::try_new(Quaternion::from_xyzw(a)).unwrap().to_xyzw()).collect()
         }
 
-        fn vectors(n: usize, seed: u64) -> Vec<[T; 3]> {
+        fn vectors(n: usize, seed: u64, scale: f64) -> Vec<[T; 3]> {
             let mut r = Rng(seed);
-            (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(4.0 * x))).collect()
+            (0..n).map(|_| [r.next(), r.next(), r.next()].map(|x| T::c(scale * x))).collect()
         }
 
-        /// A stored rotation widened as it is (compose: the product takes the Newton step).
-        fn rot_w(a: &[T; 4]) -> UnitQuaternion<W> {
-            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(wd(*a)))
+        fn rot(a: &[T; 4]) -> UnitQuaternion<T> {
+            UnitQuaternion::new_unchecked(Quaternion::from_xyzw(*a))
         }
 
-        /// A stored rotation as the other kernels read it: widened, and for float32 data made
-        /// unit in f64 by one Newton step.
-        fn rot(a: &[T; 4]) -> UnitQuaternion<W> {
-            let q = Quaternion::from_xyzw(wd(*a));
-            if T::eps().widen() > W::eps() {
-                UnitQuaternion::from_near_unit(q)
-            } else {
-                UnitQuaternion::new_unchecked(q)
+        fn at<R: Copy>(s: &[R], i: usize) -> R {
+            s[if s.len() == 1 { 0 } else { i }]
+        }
+
+        /// `got[i]` against `want(i)` for every row.
+        fn check<const K: usize>(what: &str, n: usize, got: &[[T; K]], want: impl Fn(usize) -> [T; K]) {
+            for i in 0..n {
+                let w = want(i);
+                assert!(same(&got[i], &w), "{what}, n = {n}, row {i}: {:?} against {w:?}", got[i]);
             }
         }
 
         #[test]
-        fn quaternion_product_kernel_is_the_hamilton_product_per_element() {
+        fn compose_apply_and_matrix_kernels_are_the_scalar_methods() {
             for n in SIZES {
-                let (a, b) = (quats(n, 1), quats(n, 2));
-                let mut out = vec![[T::zero(); 4]; n];
-                batch::quat::mul_wxyz(&a, &b, &mut out);
-                for i in 0..n {
-                    assert_eq!(out[i], st((Quaternion::from_wxyz(wd(a[i])) * Quaternion::from_wxyz(wd(b[i]))).to_wxyz()), "n = {n}, i = {i}");
-                }
-                // Broadcasting either side from length 1.
-                batch::quat::mul_wxyz(&a[..1], &b, &mut out);
-                assert!((0..n).all(|i| out[i] == st((Quaternion::from_wxyz(wd(a[0])) * Quaternion::from_wxyz(wd(b[i]))).to_wxyz())));
-                batch::quat::mul_wxyz(&a, &b[..1], &mut out);
-                assert!((0..n).all(|i| out[i] == st((Quaternion::from_wxyz(wd(a[i])) * Quaternion::from_wxyz(wd(b[0]))).to_wxyz())));
-            }
-        }
-
-        /// The fused (FMA) formulas of the AVX2 float32 kernels (`batch::simd`), per element.
-        fn norm2_fused(q: [W; 4]) -> W {
-            q[1].mul_add(q[1], q[0] * q[0]) + q[3].mul_add(q[3], q[2] * q[2])
-        }
-        fn compose_fused(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
-            let (qa, qb) = (wd(*a), wd(*b));
-            let ([b_, c, d, a_], [f, g, h, e]) = (qa, qb);
-            let (a, b) = (a_, b_);
-            let w = (-b).mul_add(f, a * e) - d.mul_add(h, c * g);
-            let x = a.mul_add(f, b * e) + (-d).mul_add(g, c * h);
-            let y = d.mul_add(f, c * e) + (-b).mul_add(h, a * g);
-            let z = (-c).mul_add(f, d * e) + a.mul_add(h, b * g);
-            let s = (-0.5f64).mul_add(norm2_fused(qa) * norm2_fused(qb), 1.5);
-            st([x, y, z, w].map(|c| c * s))
-        }
-        fn apply_fused(q: &[T; 4], v: &[T; 3], inverse: bool) -> [T; 3] {
-            let q = wd(*q);
-            let k = 2.0 - norm2_fused(q);
-            let (u, w) = ([q[0], q[1], q[2]], if inverse { -q[3] } else { q[3] });
-            let cross = |a: [W; 3], b: [W; 3]| [a[1].mul_add(b[2], -(a[2] * b[1])), a[2].mul_add(b[0], -(a[0] * b[2])), a[0].mul_add(b[1], -(a[1] * b[0]))];
-            let v = wd(*v);
-            let c = cross(u, v);
-            let t = c.map(|c| c + c);
-            let ut = cross(u, t);
-            st(core::array::from_fn(|i| k.mul_add(w.mul_add(t[i], ut[i]), v[i])))
-        }
-        /// One composition by the element formula: float64 the compensated product of
-        /// `UnitQuaternion * UnitQuaternion`; float32 (widened) the plain Hamilton product
-        /// and its Newton step.
-        fn compose_element(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
-            if T::eps().widen() > W::eps() {
-                sq(UnitQuaternion::from_near_unit(rot_w(a).quaternion() * rot_w(b).quaternion()))
-            } else {
-                sq(rot_w(a) * rot_w(b))
-            }
-        }
-        /// Whether this `T` runs the AVX2 kernels here.
-        fn fused() -> bool {
-            core::any::TypeId::of::<T>() == core::any::TypeId::of::<f32>() && batch::simd_available()
-        }
-
-        #[test]
-        fn compose_and_apply_kernels_are_the_element_formulas() {
-            // Sizes around the four-element blocks of the AVX2 kernels, too: the blocks and
-            // the scalar tail must agree bit for bit.
-            for n in [1, 2, 3, 4, 5, 7, 8, 9, 257, BIG] {
-                let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5));
+                let (a, b, v) = (rotations(n, 3), rotations(n, 4), vectors(n, 5, 4.0));
                 let mut q = vec![[T::zero(); 4]; n];
-                batch::so3::compose(&a, &b, &mut q);
-                for i in 0..n {
-                    let want = if fused() { compose_fused(&a[i], &b[i]) } else { compose_element(&a[i], &b[i]) };
-                    assert_eq!(q[i], want, "compose, n = {n}, i = {i}");
+                for (x, y) in [(&a[..], &b[..]), (&a[..1], &b[..]), (&a[..], &b[..1])] {
+                    batch::so3::compose(x, y, &mut q);
+                    check("compose", n, &q, |i| (rot(&at(x, i)) * rot(&at(y, i))).to_xyzw());
                 }
-                // Broadcasting either side (float64 runs its AVX2 kernel here too).
-                batch::so3::compose(&a[..1], &b, &mut q);
-                assert!((0..n).all(|i| q[i] == compose_element(&a[0], &b[i])), "compose broadcast a, n = {n}");
-                batch::so3::compose(&a, &b[..1], &mut q);
-                assert!((0..n).all(|i| q[i] == compose_element(&a[i], &b[0])), "compose broadcast b, n = {n}");
-                let mut q1 = [[T::zero(); 4]];
-                batch::so3::compose(&a[..1], &b[..1], &mut q1);
-                assert_eq!(q1[0], compose_element(&a[0], &b[0]), "compose of one pair");
                 let mut w = vec![[T::zero(); 3]; n];
-                batch::so3::apply(&a, &v, false, &mut w).unwrap();
-                for i in 0..n {
-                    let want = if fused() { apply_fused(&a[i], &v[i], false) } else { st(rot(&a[i]).rotate(wd(v[i]))) };
-                    assert_eq!(w[i], want, "apply, n = {n}, i = {i}");
+                for inverse in [false, true] {
+                    batch::so3::apply(&a, &v, inverse, &mut w).unwrap();
+                    let f = |i: usize| if inverse { rot(&a[i]).inverse_rotate(v[i]) } else { rot(&a[i]).rotate(v[i]) };
+                    check("apply", n, &w, f);
+                    // One rotation for every vector: its matrix, built once.
+                    batch::so3::apply(&a[..1], &v, inverse, &mut w).unwrap();
+                    let r = if inverse { rot(&a[0]).inverse() } else { rot(&a[0]) }.quaternion();
+                    let r = Quaternion::new(r.w.widen(), r.x.widen(), r.y.widen(), r.z.widen());
+                    // The matrix of the rotation as the float32 reads take it (a Newton step).
+                    let u = if T::NARROW { UnitQuaternion::from_near_unit(r) } else { UnitQuaternion::new_unchecked(r) };
+                    let m = u.to_matrix();
+                    if n > 1 {
+                        check("apply 1×n", n, &w, |i| rotkit::so3::mat_vec(&m, v[i].map(T::widen)).map(T::narrow));
+                    }
                 }
-                batch::so3::apply(&a, &v, true, &mut w).unwrap();
-                for i in 0..n {
-                    let want = if fused() { apply_fused(&a[i], &v[i], true) } else { st(rot(&a[i]).inverse_rotate(wd(v[i]))) };
-                    assert_eq!(w[i], want, "apply inverse, n = {n}, i = {i}");
-                }
-                batch::so3::apply(&a[..1], &v, false, &mut w).unwrap();
-                assert!((0..n).all(|i| w[i] == if n == 1 { if fused() { apply_fused(&a[0], &v[0], false) } else { st(rot(&a[0]).rotate(wd(v[i]))) } } else { st(mat_vec(&rot(&a[0]).to_matrix(), wd(v[i]))) }), "apply broadcast, n = {n}");
-            }
-        }
-
-        #[test]
-        fn conversion_kernels_are_the_element_formulas() {
-            for n in SIZES {
-                let a = rotations(n, 6);
                 let mut m = vec![[T::zero(); 9]; n];
                 batch::so3::to_matrix(&a, &mut m);
-                for i in 0..n {
+                check("to_matrix", n, &m, |i| {
                     let e = rot(&a[i]).to_matrix();
-                    assert_eq!(m[i], st([e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], e[2][0], e[2][1], e[2][2]]));
-                }
-                let mut back = vec![[T::zero(); 4]; n];
-                batch::so3::from_matrix(&m, &mut back).unwrap();
-                for i in 0..n {
-                    let w = wd(m[i]);
-                    let e = UnitQuaternion::try_from_matrix_of(&[[w[0], w[1], w[2]], [w[3], w[4], w[5]], [w[6], w[7], w[8]]], T::eps().widen()).unwrap();
-                    assert_eq!(back[i], sq(e));
-                    assert!(rot_dist(rot(&back[i]), rot(&a[i])) <= 8.0 * eps::<T>());
-                }
+                    [e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], e[2][0], e[2][1], e[2][2]]
+                });
+                batch::so3::from_matrix(&m, &mut q).unwrap();
+                check("from_matrix", n, &q, |i| {
+                    let e = [[m[i][0], m[i][1], m[i][2]], [m[i][3], m[i][4], m[i][5]], [m[i][6], m[i][7], m[i][8]]];
+                    UnitQuaternion::try_from_matrix(&e).unwrap().to_xyzw()
+                });
+                batch::so3::inverse(&a, &mut q);
+                check("inverse", n, &q, |i| rot(&a[i]).inverse().to_xyzw());
+            }
+        }
+
+        #[test]
+        fn conversion_kernels_are_the_scalar_methods() {
+            for n in SIZES {
+                let a = rotations(n, 6);
                 let mut v = vec![[T::zero(); 3]; n];
                 batch::so3::to_rotvec(&a, &mut v);
-                assert!((0..n).all(|i| v[i] == st(rot(&a[i]).to_rotvec())));
-                batch::so3::from_rotvec(&v, &mut back).unwrap();
-                // Angles ≤ π take the kernel's own series (`vmath::rotvec_quat`), not the
-                // core's sin/cos: within an ulp or two of the core, not bit for bit.
-                for i in 0..n {
-                    let want = sq(UnitQuaternion::from_rotvec(wd(v[i])));
-                    let d = (0..4).map(|k| (back[i][k].widen() - want[k].widen()).abs()).fold(0.0, f64::max);
-                    assert!(d <= 2.0 * eps::<T>(), "from_rotvec, n = {n}, i = {i}: {:?} against {want:?}", back[i]);
-                }
+                check("to_rotvec", n, &v, |i| rot(&a[i]).to_rotvec());
+                let mut q = vec![[T::zero(); 4]; n];
+                batch::so3::from_rotvec(&v, &mut q).unwrap();
+                check("from_rotvec", n, &q, |i| UnitQuaternion::from_rotvec(v[i]).unwrap().to_xyzw());
+                batch::so3::to_mrp(&a, &mut v);
+                check("to_mrp", n, &v, |i| rot(&a[i]).to_mrp());
+                batch::so3::from_mrp(&v, &mut q).unwrap();
+                check("from_mrp", n, &q, |i| UnitQuaternion::from_mrp(v[i]).unwrap().to_xyzw());
                 let raw = quats(n, 7);
-                batch::so3::from_quat(&raw, false, &mut back).unwrap();
-                assert!((0..n).all(|i| back[i] == sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(raw[i]))).unwrap())));
+                batch::so3::from_quat(&raw, false, &mut q).unwrap();
+                let mut normalized = vec![[T::zero(); 4]; n];
+                batch::so3::from_quat_and_normalized(&raw, false, &mut q, &mut normalized).unwrap();
+                check("from_quat normalized", n, &normalized, |i| UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().to_xyzw());
+                let mut s = vec![[T::zero(); 1]; n];
+                batch::so3::magnitude(&a, s.as_flattened_mut());
+                check("magnitude", n, &s, |i| [rot(&a[i]).magnitude()]);
+                let b = rotations(n, 8);
+                batch::so3::angle_to(&a, &b, s.as_flattened_mut());
+                check("angle_to", n, &s, |i| [rot(&a[i]).angle_to(rot(&b[i]))]);
+                let t: Vec<T> = (0..n).map(|i| T::c(3.0 * (i % 7) as f64 / 7.0 - 1.2)).collect();
+                batch::so3::powf(&a, &t, &mut q);
+                check("powf", n, &q, |i| rot(&a[i]).powf(t[i]).to_xyzw());
+                batch::so3::powf(&a, &t[..1], &mut q);
+                check("powf broadcast t", n, &q, |i| rot(&a[i]).powf(t[0]).to_xyzw());
             }
         }
 
@@ -215,19 +153,17 @@ macro_rules! batch_laws {
         fn from_quat_keeps_a_float32_quaternion_that_is_already_unit() {
             // Unit to the float's rounding: float32 keeps it bit for bit (re-rounding its
             // normalized value would move the rotation); f64 stores the normalized value.
-            // Unit in f64, then rounded to the float.
-            let unit: Vec<[T; 4]> = quats(1000, 11).iter().map(|a| sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(*a))).unwrap())).collect();
+            let unit: Vec<[T; 4]> = rotations(1000, 11);
             let band = T::eps().widen() * (1.0 + 1.0 / 256.0);
             let mut out = vec![[T::zero(); 4]; unit.len()];
             batch::so3::from_quat(&unit, false, &mut out).unwrap();
             for (i, (q, o)) in unit.iter().zip(&out).enumerate() {
-                let n2 = Quaternion::from_xyzw(wd(*q)).norm2();
-                let normalized = sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(*q))).unwrap());
-                let keep = T::eps().widen() > W::eps() && (n2 - 1.0).abs() <= band;
+                let n2: f64 = q.iter().map(|c| c.widen() * c.widen()).sum();
+                let normalized = UnitQuaternion::try_new(Quaternion::from_xyzw(*q)).unwrap().to_xyzw();
+                let keep = T::NARROW && (n2 - 1.0).abs() <= band;
                 assert_eq!(*o, if keep { *q } else { normalized }, "i = {i}, |q|² − 1 = {:e}", n2 - 1.0);
             }
-            if T::eps().widen() > W::eps() {
-                // Every unit quaternion rounded to the float (these were normalized in f64).
+            if T::NARROW {
                 assert!(unit.iter().zip(&out).all(|(q, o)| q == o), "every rounded unit quaternion is kept");
             }
             // scalar_first reorders what it keeps.
@@ -239,34 +175,40 @@ macro_rules! batch_laws {
             let off = [T::c(0.6) * (T::one() + T::c(3.0) * T::eps()), T::c(0.8), T::zero(), T::zero()];
             let mut one = [[T::zero(); 4]];
             batch::so3::from_quat(&[off], false, &mut one).unwrap();
-            assert_eq!(one[0], sq(UnitQuaternion::try_new(Quaternion::from_xyzw(wd(off))).unwrap()));
+            assert_eq!(one[0], UnitQuaternion::try_new(Quaternion::from_xyzw(off)).unwrap().to_xyzw());
         }
 
         #[test]
-        fn euler_kernels_are_the_element_formulas_for_every_convention() {
+        fn euler_kernels_are_the_scalar_methods_for_every_convention() {
             // An Euler conversion costs enough that just past PAR_MIN already splits.
-            let n = PAR_MIN + 4099;
-            let a = rotations(n, 8);
-            for seq in SEQUENCES {
-                let s = EulerSeq::parse(seq).unwrap();
-                let mut ang = vec![[T::zero(); 3]; n];
-                batch::so3::to_euler(&s, &a, &mut ang).unwrap();
-                // The kernel's formula is the core's with its own `atan2` (about 0.5 ulp,
-                // as libm's) and the middle angle by the double angle: the same angles
-                // to a few roundings of π.
-                let tol = 4.0 * T::eps().widen() * std::f64::consts::PI;
-                for i in 0..n {
-                    let want = s.from_rotation_of(rot(&a[i]), T::eps().widen()).unwrap().0;
-                    for k in 0..3 {
-                        let d = (ang[i][k].widen() - want[k]).abs();
-                        let d = d.min((d - std::f64::consts::TAU).abs());
-                        assert!(d <= tol, "{seq} row {i}: {:?} against {want:?}", ang[i]);
-                    }
+            for n in [1, 3, 7, 9, PAR_MIN + 4099] {
+                let a = rotations(n, 8);
+                for seq in SEQUENCES {
+                    let s = EulerSeq::parse(seq).unwrap();
+                    let mut ang = vec![[T::zero(); 3]; n];
+                    batch::so3::to_euler(&s, &a, &mut ang).unwrap();
+                    check(seq, n, &ang, |i| rot(&a[i]).to_euler(s).unwrap());
+                    let flat: Vec<T> = ang.iter().flatten().copied().collect();
+                    let mut q = vec![[T::zero(); 4]; n];
+                    batch::so3::from_euler(&s, &flat, &mut q).unwrap();
+                    check(seq, n, &q, |i| UnitQuaternion::from_euler(s, ang[i]).unwrap().to_xyzw());
                 }
-                let flat: Vec<T> = ang.iter().flatten().copied().collect();
+            }
+        }
+
+        #[test]
+        fn davenport_kernels_are_the_scalar_functions() {
+            let n = 301;
+            let a = rotations(n, 9);
+            let h = 0.5f64.sqrt();
+            let axes = [[[T::one(), T::zero(), T::zero()], [T::zero(), T::one(), T::zero()], [T::c(h), T::zero(), T::c(h)]]];
+            let mut ang = vec![[T::zero(); 3]; n];
+            for intrinsic in [false, true] {
+                batch::so3::to_davenport(&axes, intrinsic, &a, &mut ang);
+                check("to_davenport", n, &ang, |i| rotkit::euler::rotation_to_davenport(rot(&a[i]), &axes[0], intrinsic).0);
                 let mut q = vec![[T::zero(); 4]; n];
-                batch::so3::from_euler(&s, &flat, &mut q).unwrap();
-                assert!((0..n).all(|i| q[i] == sq(s.to_rotation(&wd(ang[i])))), "{seq}");
+                batch::so3::from_davenport(&axes, intrinsic, &ang, &mut q);
+                check("from_davenport", n, &q, |i| rotkit::euler::davenport_to_rotation(&axes[0], intrinsic, &ang[i]).to_xyzw());
             }
         }
 
@@ -279,83 +221,30 @@ macro_rules! batch_laws {
             assert!(!batch::so3::to_euler(&s, &a, &mut ang).unwrap());
             // ... until one has pitch exactly π/2, far into the parallel range.
             let last = a.len() - 3;
-            a[last] = s.to_rotation(&[T::c(0.2), T::c(std::f64::consts::FRAC_PI_2), T::c(0.1)]).quaternion().to_xyzw();
+            a[last] = s.to_rotation(&[T::c(0.2), T::c(std::f64::consts::FRAC_PI_2), T::c(0.1)]).unwrap().to_xyzw();
             assert!(batch::so3::to_euler(&s, &a, &mut ang).unwrap());
             assert_eq!(ang[last][2], T::zero());
         }
 
         #[test]
-        fn slerp_kernel_is_the_cores_slerp_to_rounding_and_broadcasts_bit_for_bit() {
-            // The kernel's power is a series (no libm) where the core calls sin, cos and
-            // atan2: the same rotation to a few roundings, and a length-1 operand gives
-            // the bits of its copies.
-            let tol = 8.0 * T::eps().widen();
+        fn slerp_and_nlerp_kernels_are_the_scalar_methods_with_broadcasting() {
             for n in SIZES {
                 let (a, b) = (rotations(n, 10), rotations(n, 11));
-                let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
+                // t outside [0, 1] too: |t| times the angle beyond π leaves the series, and
+                // those rows take libm's power, mixed in one batch with the others.
+                let t: Vec<T> = (0..n).map(|i| T::c(if i % 5 == 0 { 6.0 } else if i % 7 == 0 { -4.0 } else { i as f64 / n as f64 })).collect();
                 let mut out = vec![[T::zero(); 4]; n];
-                batch::so3::slerp(&a, &b, &t, &mut out);
-                for i in 0..n {
-                    let d = rot_dist(rot(&out[i]), rot(&a[i]).slerp(rot(&b[i]), t[i].widen()));
-                    assert!(d <= tol, "n = {n}, row {i}: {d:e}");
-                }
-                let mut full = vec![[T::zero(); 4]; n];
-                let (a0, b0, t0) = (vec![a[0]; n], vec![b[0]; n], vec![t[0]; n]);
-                batch::so3::slerp(&a[..1], &b, &t[..1], &mut out);
-                batch::so3::slerp(&a0, &b, &t0, &mut full);
-                assert_eq!(out, full, "n = {n}");
-                batch::so3::slerp(&a[..1], &b[..1], &t, &mut out);
-                batch::so3::slerp(&a0, &b0, &t, &mut full);
-                assert_eq!(out, full, "n = {n}");
-                batch::so3::slerp(&a, &b[..1], &t[..1], &mut out);
-                batch::so3::slerp(&a, &b0, &t0, &mut full);
-                assert_eq!(out, full, "n = {n}");
-            }
-        }
-
-        #[test]
-        fn nlerp_kernel_is_the_element_formula_with_broadcasting() {
-            for n in SIZES {
-                let (a, b) = (rotations(n, 14), rotations(n, 15));
-                let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
-                let mut out = vec![[T::zero(); 4]; n];
-                batch::so3::nlerp(&a, &b, &t, &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).nlerp(rot(&b[i]), t[i].widen()))), "n = {n}");
-                batch::so3::nlerp(&a[..1], &b, &t, &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[0]).nlerp(rot(&b[i]), t[i].widen()))), "n = {n}");
-                batch::so3::nlerp(&a, &b[..1], &t[..1], &mut out);
-                assert!((0..n).all(|i| out[i] == sq(rot(&a[i]).nlerp(rot(&b[0]), t[0].widen()))), "n = {n}");
-            }
-        }
-
-        #[test]
-        fn slerp_beyond_the_series_is_the_cores_bit_for_bit() {
-            // |t| times the angle beyond π (t outside [0, 1]) leaves the series' domain:
-            // those rows are the core's, mixed in one batch with rows the series takes.
-            let n = PAR_MIN + 4099;
-            let (a, b) = (rotations(n, 12), rotations(n, 13));
-            let t: Vec<T> = (0..n).map(|i| T::c(if i % 5 == 0 { 6.0 } else if i % 7 == 0 { -4.0 } else { 0.5 })).collect();
-            let mut out = vec![[T::zero(); 4]; n];
-            batch::so3::slerp(&a, &b, &t, &mut out);
-            let mut far = 0;
-            for i in 0..n {
-                let want = rot(&a[i]).slerp(rot(&b[i]), t[i].widen());
-                let half = rot(&a[i]).angle_to(rot(&b[i])) / 2.0;
-                if (t[i].widen() * half).abs() > 0.5 * std::f64::consts::PI * (1.0 + 1e-12) {
-                    assert_eq!(out[i], sq(want), "row {i}");
-                    far += 1;
-                } else {
-                    assert!(rot_dist(rot(&out[i]), want) <= 8.0 * T::eps().widen(), "row {i}");
+                for (x, y, s) in [(&a[..], &b[..], &t[..]), (&a[..1], &b[..], &t[..1]), (&a[..1], &b[..1], &t[..]), (&a[..], &b[..1], &t[..1])] {
+                    batch::so3::slerp(x, y, s, &mut out);
+                    check("slerp", n, &out, |i| rot(&at(x, i)).slerp(rot(&at(y, i)), at(s, i)).to_xyzw());
+                    batch::so3::nlerp(x, y, s, &mut out);
+                    check("nlerp", n, &out, |i| rot(&at(x, i)).nlerp(rot(&at(y, i)), at(s, i)).to_xyzw());
                 }
             }
-            assert!(far > n / 10, "{far} rows beyond the series");
         }
 
-        /// Rotation vectors of angle beyond π go to the core's `from_rotvec` (bit for bit),
-        /// mixed in one batch with those the series takes, on both sides of the threads'
-        /// threshold; a non-finite one anywhere is reported by its first index.
         #[test]
-        fn from_rotvec_kernel_takes_long_vectors_to_the_core_and_reports_the_first_bad_one() {
+        fn from_rotvec_kernel_takes_long_vectors_to_libm_and_reports_the_first_bad_one() {
             let pi = std::f64::consts::PI;
             for n in SIZES {
                 let mut r = Rng(21);
@@ -370,16 +259,7 @@ macro_rules! batch_laws {
                     .collect();
                 let mut out = vec![[T::zero(); 4]; n];
                 batch::so3::from_rotvec(&v, &mut out).unwrap();
-                for i in 0..n {
-                    let w = wd(v[i]);
-                    let want = sq(UnitQuaternion::from_rotvec(w));
-                    if (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt() > pi * (1.0 + 1e-12) {
-                        assert_eq!(out[i], want, "n = {n}, i = {i}");
-                    } else {
-                        let d = (0..4).map(|k| (out[i][k].widen() - want[k].widen()).abs()).fold(0.0, f64::max);
-                        assert!(d <= 2.0 * eps::<T>(), "n = {n}, i = {i}");
-                    }
-                }
+                check("from_rotvec", n, &out, |i| UnitQuaternion::from_rotvec(v[i]).unwrap().to_xyzw());
                 // Closed form: a quarter turn about each axis, and the half turn.
                 for (theta, s, c) in [(pi / 2.0, (pi / 4.0).sin(), (pi / 4.0).cos()), (pi, 1.0, 0.0)] {
                     for k in 0..3 {
@@ -404,8 +284,56 @@ macro_rules! batch_laws {
         }
 
         #[test]
-        fn failing_kernels_report_the_first_bad_index() {
+        fn quaternion_kernels_are_the_algebra_per_row() {
             for n in SIZES {
+                let (a, b) = (quats(n, 1), quats(n, 2));
+                let q = |x: [T; 4]| Quaternion::from_wxyz(x);
+                let mut out = vec![[T::zero(); 4]; n];
+                for (x, y) in [(&a[..], &b[..]), (&a[..1], &b[..]), (&a[..], &b[..1])] {
+                    batch::quat::mul_wxyz(x, y, &mut out);
+                    check("mul", n, &out, |i| (q(at(x, i)) * q(at(y, i))).to_wxyz());
+                }
+                let mut s = vec![[T::zero(); 1]; n];
+                batch::quat::dot_wxyz(&a, &b, s.as_flattened_mut());
+                check("dot", n, &s, |i| [q(a[i]).dot(q(b[i]))]);
+                batch::quat::norm2_wxyz(&a, s.as_flattened_mut());
+                check("norm2", n, &s, |i| [q(a[i]).norm2()]);
+                batch::quat::norm_wxyz(&a, s.as_flattened_mut());
+                check("norm", n, &s, |i| [q(a[i]).norm()]);
+                batch::quat::inverse_wxyz(&a, &mut out).unwrap();
+                check("inverse", n, &out, |i| q(a[i]).inverse().to_wxyz());
+                batch::quat::exp_wxyz(&a, &mut out);
+                check("exp", n, &out, |i| q(a[i]).exp().to_wxyz());
+            }
+        }
+
+        #[test]
+        fn planar_kernels_are_the_unit_complex_methods() {
+            for n in SIZES {
+                let z = |s: u64| -> Vec<[T; 2]> {
+                    let mut r = Rng(s);
+                    (0..n).map(|_| UnitComplex::from_angle(T::c(3.0 * r.next()))).map(|u| [u.complex().re, u.complex().im]).collect()
+                };
+                let (a, b) = (z(31), z(32));
+                let uc = |x: [T; 2]| UnitComplex::new_unchecked(Complex::new(x[0], x[1]));
+                let pair = |u: UnitComplex<T>| [u.complex().re, u.complex().im];
+                let t: Vec<T> = (0..n).map(|i| T::c(i as f64 / n as f64)).collect();
+                let mut out = vec![[T::zero(); 2]; n];
+                batch::so2::slerp(&a, &b, &t, &mut out);
+                check("so2 slerp", n, &out, |i| pair(uc(a[i]).slerp(uc(b[i]), t[i])));
+                batch::so2::inverse(&a, &mut out);
+                check("so2 inverse", n, &out, |i| pair(uc(a[i]).inverse()));
+                batch::so2::compose(&a, &b[..1], &mut out);
+                check("so2 compose", n, &out, |i| pair(uc(a[i]) * uc(b[0])));
+                let mut s = vec![[T::zero(); 1]; n];
+                batch::so2::angle_to(&a, &b, s.as_flattened_mut());
+                check("so2 angle_to", n, &s, |i| [uc(a[i]).angle_to(uc(b[i]))]);
+            }
+        }
+
+        #[test]
+        fn failing_kernels_report_the_first_bad_index() {
+            for n in [1, 257, BIG] {
                 let mut raw = quats(n, 12);
                 let bad = [n - 1, n / 2, n / 3];
                 for &i in &bad {
@@ -429,7 +357,7 @@ macro_rules! batch_laws {
                 m[j] = m[j].map(|x| -x);
                 let (idx, err) = batch::so3::from_matrix(&m, &mut out).unwrap_err();
                 assert_eq!(idx, j);
-                assert!(matches!(err, rotkit::Error::NotProperRotation { .. }));
+                assert!(matches!(err, rotkit::Error::NotARotation { .. }));
             }
         }
     };
@@ -474,5 +402,5 @@ fn apply_rejects_a_vector_that_overflows_when_turned() {
     let mut out = [[0.0; 3]; 2];
     let (i, e) = batch::so3::apply(&q, &v, false, &mut out).unwrap_err();
     assert_eq!(i, 1);
-    assert!(matches!(e, rotkit::Error::Invalid(_)), "{e}");
+    assert!(matches!(e, rotkit::Error::Overflow { .. }), "{e}");
 }

@@ -58,7 +58,7 @@ macro_rules! euler_laws {
             fn to_rotation_is_the_product_of_elementary_rotations(seq in sequence(), a in angles()) {
                 // Intrinsic "ABC" = R_A R_B R_C; extrinsic "abc" = R_C R_B R_A.
                 let a = a.map(T::c);
-                let q = EulerSeq::parse(seq).unwrap().to_rotation(&a);
+                let q = EulerSeq::parse(seq).unwrap().to_rotation(&a).unwrap();
                 prop_assert!(mat_diff(&q.to_matrix(), &euler_matrix(seq, a)) <= 16.0 * eps::<T>());
             }
 
@@ -66,8 +66,8 @@ macro_rules! euler_laws {
             fn intrinsic_equals_extrinsic_reversed(seq in sequence(), a in angles()) {
                 let a = a.map(T::c);
                 let rev: String = seq.chars().rev().map(|c| if c.is_ascii_uppercase() { c.to_ascii_lowercase() } else { c.to_ascii_uppercase() }).collect();
-                let p = EulerSeq::parse(seq).unwrap().to_rotation(&a);
-                let q = EulerSeq::parse(&rev).unwrap().to_rotation(&[a[2], a[1], a[0]]);
+                let p = EulerSeq::parse(seq).unwrap().to_rotation(&a).unwrap();
+                let q = EulerSeq::parse(&rev).unwrap().to_rotation(&[a[2], a[1], a[0]]).unwrap();
                 prop_assert!(rot_dist(p, q) <= 8.0 * eps::<T>());
             }
 
@@ -75,7 +75,7 @@ macro_rules! euler_laws {
             fn rotation_to_euler_and_back_is_the_same_rotation(seq in sequence(), q in unit_quat::<T>()) {
                 let s = EulerSeq::parse(seq).unwrap();
                 let (a, _) = s.from_rotation(q).unwrap();
-                prop_assert!(rot_dist(s.to_rotation(&a), q) <= 16.0 * eps::<T>(), "{} {:?}", seq, a);
+                prop_assert!(rot_dist(s.to_rotation(&a).unwrap(), q) <= 16.0 * eps::<T>(), "{} {:?}", seq, a);
             }
 
             #[test]
@@ -94,7 +94,7 @@ macro_rules! euler_laws {
                 let mid = lo + (hi - lo) * (0.02 + 0.96 * (a[1] + PI) / (2.0 * PI));
                 let given = [a[0], mid, a[2]].map(T::c);
                 let s = EulerSeq::parse(seq).unwrap();
-                let (back, locked) = s.from_rotation(s.to_rotation(&given)).unwrap();
+                let (back, locked) = s.from_rotation(s.to_rotation(&given).unwrap()).unwrap();
                 prop_assert!(!locked);
                 // Conditioning of the outer angles grows like 1/sin of the distance to the lock.
                 let dist = lock_angles(seq).iter().map(|l| (f(given[1]) - l).abs()).fold(PI, f64::min);
@@ -113,9 +113,9 @@ macro_rules! euler_laws {
                 let mid = lock_angles(seq)[which] + delta;
                 let given = [a[0], mid, a[2]].map(T::c);
                 let s = EulerSeq::parse(seq).unwrap();
-                let q = s.to_rotation(&given);
+                let q = s.to_rotation(&given).unwrap();
                 let (back, locked) = s.from_rotation(q).unwrap();
-                prop_assert!(rot_dist(s.to_rotation(&back), q) <= 8.0 * eps::<T>(), "{} {:?} -> {:?}", seq, given, back);
+                prop_assert!(rot_dist(s.to_rotation(&back).unwrap(), q) <= 8.0 * eps::<T>(), "{} {:?} -> {:?}", seq, given, back);
                 let (lo, hi) = middle_range(seq);
                 prop_assert!(in_range(f(back[1]), lo, hi));
                 if delta.abs() > 1e-5 {
@@ -130,7 +130,7 @@ macro_rules! euler_laws {
                 let intrinsic = seq.as_bytes()[0].is_ascii_uppercase();
                 let a = a.map(T::c);
                 let q = davenport_to_rotation(&axes, intrinsic, &a);
-                prop_assert!(rot_dist(q, EulerSeq::parse(seq).unwrap().to_rotation(&a)) <= 8.0 * eps::<T>());
+                prop_assert!(rot_dist(q, EulerSeq::parse(seq).unwrap().to_rotation(&a).unwrap()) <= 8.0 * eps::<T>());
                 let (back, _) = rotation_to_davenport(q, &axes, intrinsic);
                 prop_assert!(rot_dist(davenport_to_rotation(&axes, intrinsic, &back), q) <= 16.0 * eps::<T>());
             }
@@ -151,11 +151,11 @@ macro_rules! euler_laws {
                 let s = EulerSeq::parse(seq).unwrap();
                 for lock in lock_angles(seq) {
                     let given = [T::c(0.7), T::c(lock), T::c(-0.4)];
-                    let q = s.to_rotation(&given);
+                    let q = s.to_rotation(&given).unwrap();
                     let (back, locked) = s.from_rotation(q).unwrap();
                     assert!(locked, "{seq} at middle angle {lock}");
                     assert_eq!(back[2], T::zero(), "{seq}: the third angle is 0 at the lock: {back:?}");
-                    assert!(rot_dist(s.to_rotation(&back), q) <= 8.0 * eps::<T>(), "{seq}: {given:?} -> {back:?}");
+                    assert!(rot_dist(s.to_rotation(&back).unwrap(), q) <= 8.0 * eps::<T>(), "{seq}: {given:?} -> {back:?}");
                 }
             }
         }
@@ -172,7 +172,7 @@ macro_rules! euler_laws {
         #[test]
         fn single_axis_sequences_are_elementary_rotations() {
             for (seq, axis) in [("X", 0), ("y", 1), ("Z", 2)] {
-                let q = EulerSeq::parse(seq).unwrap().to_rotation(&[T::c(0.3)]);
+                let q = EulerSeq::parse(seq).unwrap().to_rotation(&[T::c(0.3)]).unwrap();
                 assert!(mat_diff(&q.to_matrix(), &elementary_matrix(axis, T::c(0.3))) <= 4.0 * eps::<T>());
                 assert!(EulerSeq::parse(seq).unwrap().from_rotation(q).is_err(), "angles need 3 axes");
             }

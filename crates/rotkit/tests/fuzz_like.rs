@@ -138,7 +138,7 @@ fn euler_round_trip_near_proper_lock_at_pi() {
     let u = rotkit::UnitQuaternion::new_unchecked(q);
     let seq = rotkit::EulerSeq::parse("zxz").unwrap();
     let (ang, _) = seq.from_rotation(u).unwrap();
-    let back = seq.to_rotation(&ang).quaternion();
+    let back = seq.to_rotation(&ang).unwrap().quaternion();
     let d = (back - q).norm().min((back + q).norm());
     assert!(d <= 4.0 * f64::EPSILON, "zxz angles {ang:?} give {back:?}, {} eps from {q:?}", d / f64::EPSILON);
 }
@@ -152,11 +152,11 @@ fn fuzz_like_davenport() {
 fn fuzz_like_batch_f32() {
     // The first byte sets the row count; the rest are f32 bit patterns (both shapes of
     // input decode as f32 here).
-    run(11, 80, true, check_batch_f32, check_batch_f32);
+    run(11, 80, true, check_batch::<f32>, check_batch::<f32>);
 }
 
 #[test]
 fn fuzz_like_batch_f64() {
     // The first byte sets the row count; f32-shaped inputs decode as f64 bit patterns too.
-    run(12, 80, true, check_batch_f64, check_batch_f64);
+    run(12, 80, true, check_batch::<f64>, check_batch::<f64>);
 }

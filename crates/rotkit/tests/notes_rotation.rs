@@ -49,7 +49,7 @@ const Q10: [f64; 4] = [0.18071281, 0.60670195, -0.18071281, -0.75272738];
 fn zyx_68_122_248_is_the_errata_quaternion() {
     let exact = zyx_closed_form(d(68.0), d(122.0), d(248.0));
     assert!(matches_printed(exact, Q10, 8), "closed form {exact:?} vs ERRATA");
-    let q = EulerSeq::parse("ZYX").unwrap().to_rotation(&[d(68.0), d(122.0), d(248.0)]).quaternion();
+    let q = EulerSeq::parse("ZYX").unwrap().to_rotation(&[d(68.0), d(122.0), d(248.0)]).unwrap().quaternion();
     assert!(max_diff(q.to_wxyz(), exact) <= TOL, "{q}");
     assert!(matches_printed(q.to_wxyz(), Q10, 8));
     // The notes print 0.15 + 0.6i − 0.2j − 0.76k, which is not this rotation.
@@ -59,7 +59,7 @@ fn zyx_68_122_248_is_the_errata_quaternion() {
 #[test]
 fn intrinsic_zyx_equals_extrinsic_xyz_with_angles_reversed() {
     let exact = zyx_closed_form(d(68.0), d(122.0), d(248.0));
-    let q = EulerSeq::parse("xyz").unwrap().to_rotation(&[d(248.0), d(122.0), d(68.0)]).quaternion();
+    let q = EulerSeq::parse("xyz").unwrap().to_rotation(&[d(248.0), d(122.0), d(68.0)]).unwrap().quaternion();
     assert!(max_diff(q.to_wxyz(), exact) <= TOL);
 }
 
@@ -69,16 +69,16 @@ fn zyx_is_the_product_of_half_angle_exponentials() {
     let e = |axis: [f64; 3], deg: f64| Quaternion::pure(axis.map(|c| c * d(deg) / 2.0)).exp();
     let q = e([0.0, 0.0, 1.0], 68.0) * e([0.0, 1.0, 0.0], 122.0) * e([1.0, 0.0, 0.0], 248.0);
     assert!(max_diff(q.to_wxyz(), zyx_closed_form(d(68.0), d(122.0), d(248.0))) <= TOL);
-    let r = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(68.0))
-        * UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], d(122.0))
-        * UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], d(248.0));
+    let r = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(68.0)).unwrap()
+        * UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], d(122.0)).unwrap()
+        * UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], d(248.0)).unwrap();
     assert!(max_diff(r.quaternion().to_wxyz(), q.to_wxyz()) <= TOL);
 }
 
 #[test]
 fn rotation_about_z_turns_the_xy_plane() {
     // ERRATA §10: n_z turns the xy plane (the notes say xz). 90° about z: x → y, z fixed.
-    let q = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(90.0));
+    let q = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(90.0)).unwrap();
     assert!(max_diff(q.rotate([1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]) <= TOL);
     assert!(max_diff(q.rotate([0.0, 0.0, 1.0]), [0.0, 0.0, 1.0]) <= TOL);
 }
@@ -127,7 +127,7 @@ fn example_1_turning_minus2_7_2_by_40_degrees_about_y() {
     let by_matrix: [f64; 4] = core::array::from_fn(|r| (0..4).map(|k| second[r][k] * q.conj().to_wxyz()[k]).sum());
     assert!(max_diff(by_matrix, [0.0, exact[0], exact[1], exact[2]]) <= TOL);
     // The rotation type, its matrix and rotate() agree.
-    let r = UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], t);
+    let r = UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], t).unwrap();
     assert!(max_diff(r.quaternion().to_wxyz(), q.to_wxyz()) <= TOL);
     assert!(max_diff(r.rotate(V1), exact) <= TOL);
     assert!(max_diff(mat_vec(&r.to_matrix(), V1), exact) <= TOL);
@@ -149,12 +149,12 @@ fn example2_closed_form() -> [f64; 4] {
 fn example_2_uses_half_angles_and_is_the_errata_quaternion() {
     let exact = example2_closed_form();
     assert!(matches_printed(exact, [0.61303744, 0.23035401, 0.19328996, 0.73058957], 8));
-    let q = UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], d(35.0))
-        * UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(100.0));
+    let q = UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], d(35.0)).unwrap()
+        * UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], d(100.0)).unwrap();
     assert!(max_diff(q.quaternion().to_wxyz(), exact) <= TOL);
     // As Euler angles: intrinsic Y then Z', i.e. extrinsic z then y.
-    let yz = EulerSeq::parse("YZ").unwrap().to_rotation(&[d(35.0), d(100.0)]);
-    let zy = EulerSeq::parse("zy").unwrap().to_rotation(&[d(100.0), d(35.0)]);
+    let yz = EulerSeq::parse("YZ").unwrap().to_rotation(&[d(35.0), d(100.0)]).unwrap();
+    let zy = EulerSeq::parse("zy").unwrap().to_rotation(&[d(100.0), d(35.0)]).unwrap();
     assert!(max_diff(yz.quaternion().to_wxyz(), exact) <= TOL);
     assert!(max_diff(zy.quaternion().to_wxyz(), exact) <= TOL);
 }
@@ -211,11 +211,11 @@ fn zyx_from_rotation_of_the_section_10_quaternion_is_yaw_minus_112_pitch_58_roll
     // notes' (φ, θ, ψ) reversed. The pitch 122° is outside [−90°, 90°], so it folds to
     // 180° − 122° = 58°, and yaw and roll each gain 180°: 68 + 180 = 248 ≡ −112, 248 + 180 ≡ 68.
     let seq = EulerSeq::parse("ZYX").unwrap();
-    let q = seq.to_rotation(&[d(68.0), d(122.0), d(248.0)]);
+    let q = seq.to_rotation(&[d(68.0), d(122.0), d(248.0)]).unwrap();
     let (angles, locked) = seq.from_rotation(q).unwrap();
     assert!(!locked);
     assert!(max_diff(angles, [d(-112.0), d(58.0), d(68.0)]) <= TOL, "{:?}", angles.map(f64::to_degrees));
-    let back = seq.to_rotation(&angles);
+    let back = seq.to_rotation(&angles).unwrap();
     assert!(rot_dist(back, q) <= TOL, "the folded angles are the same rotation");
 }
 

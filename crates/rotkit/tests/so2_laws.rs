@@ -135,9 +135,9 @@ macro_rules! so2_laws {
             let o = T::one();
             let z = T::zero();
             let reflection = [[o, z], [z, -o]];
-            assert!(matches!(UnitComplex::try_from_matrix(reflection, tol), Err(Error::NotProperRotation { .. })));
+            assert!(matches!(UnitComplex::try_from_matrix(reflection, tol), Err(Error::NotARotation { .. })));
             let singular = [[o, o], [o, o]];
-            assert!(matches!(UnitComplex::try_from_matrix(singular, tol), Err(Error::NotProperRotation { .. })));
+            assert!(matches!(UnitComplex::try_from_matrix(singular, tol), Err(Error::NotARotation { .. })));
             let zero = [[z, z], [z, z]];
             assert!(UnitComplex::try_from_matrix(zero, tol).is_err());
             let nan = [[T::nan(), z], [z, o]];

@@ -58,7 +58,7 @@ macro_rules! from_matrix_laws {
                 // −R, or R with one row negated: det = −1.
                 let m: M = core::array::from_fn(|i| core::array::from_fn(|j| if which == 3 || i == which { -r[i][j] } else { r[i][j] }));
                 let res = UnitQuaternion::try_from_matrix(&m);
-                prop_assert!(matches!(res, Err(Error::NotProperRotation { .. })), "{:?}", res);
+                prop_assert!(matches!(res, Err(Error::NotARotation { .. })), "{:?}", res);
             }
 
             #[test]
@@ -144,10 +144,10 @@ macro_rules! from_matrix_laws {
         #[test]
         fn from_matrix_rejects_the_zero_matrix_and_the_point_reflection() {
             let z = [[T::zero(); 3]; 3];
-            assert!(matches!(UnitQuaternion::try_from_matrix(&z), Err(Error::NotProperRotation { .. })));
+            assert!(matches!(UnitQuaternion::try_from_matrix(&z), Err(Error::NotARotation { .. })));
             let o = T::one();
             let minus_id = [[-o, T::zero(), T::zero()], [T::zero(), -o, T::zero()], [T::zero(), T::zero(), -o]];
-            assert!(matches!(UnitQuaternion::try_from_matrix(&minus_id), Err(Error::NotProperRotation { .. })));
+            assert!(matches!(UnitQuaternion::try_from_matrix(&minus_id), Err(Error::NotARotation { .. })));
         }
 
         #[test]

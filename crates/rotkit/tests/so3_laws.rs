@@ -58,7 +58,7 @@ macro_rules! so3_laws {
             fn axis_angle_matrix_is_rodrigues_formula(n in unit3(), a in rotation_angle()) {
                 let axis = n.map(T::c);
                 let angle = T::c(a);
-                let q = UnitQuaternion::from_axis_angle(axis, angle);
+                let q = UnitQuaternion::from_axis_angle(axis, angle).unwrap();
                 prop_assert!(mat_diff(&q.to_matrix(), &rodrigues(axis, angle)) <= 16.0 * eps::<T>());
                 // The axis is fixed and the angle is the magnitude.
                 prop_assert!(v3diff(q.rotate(axis), axis) <= 8.0 * eps::<T>());
@@ -110,7 +110,7 @@ macro_rules! so3_laws {
 
             #[test]
             fn magnitude_is_the_angle_in_zero_to_pi(n in unit3(), a in rotation_angle(), flip in any::<bool>()) {
-                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a));
+                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a)).unwrap();
                 let q = if flip { UnitQuaternion::new_unchecked(-q.quaternion()) } else { q };
                 let m = f(q.magnitude());
                 prop_assert!((0.0..=PI + 4.0 * eps::<T>()).contains(&m));
@@ -155,10 +155,10 @@ macro_rules! so3_laws {
             fn slerp_of_nearly_equal_rotations_stays_accurate(p in unit_quat::<T>(), n in unit3(), k in 4i32..=14, t in 0.0f64..=1.0) {
                 // A tiny step: no 0/0 from sin θ in the denominator.
                 let a = 10f64.powi(-k);
-                let step = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a));
+                let step = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a)).unwrap();
                 let q = p * step;
                 let m = p.slerp(q, T::c(t));
-                let expected = p * UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a * t));
+                let expected = p * UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a * t)).unwrap();
                 prop_assert!(rot_dist(m, expected) <= 16.0 * eps::<T>());
             }
 
@@ -177,8 +177,8 @@ macro_rules! so3_laws {
             #[test]
             fn power_scales_the_angle_about_the_same_axis(n in unit3(), a in 0.0f64..3.1, s in -1.0f64..1.0) {
                 let axis = n.map(T::c);
-                let q = UnitQuaternion::from_axis_angle(axis, T::c(a));
-                let expected = UnitQuaternion::from_axis_angle(axis, T::c(f(T::c(a)) * f(T::c(s))));
+                let q = UnitQuaternion::from_axis_angle(axis, T::c(a)).unwrap();
+                let expected = UnitQuaternion::from_axis_angle(axis, T::c(f(T::c(a)) * f(T::c(s)))).unwrap();
                 prop_assert!(rot_dist(q.powf(T::c(s)), expected) <= 16.0 * eps::<T>());
             }
 
@@ -212,7 +212,7 @@ macro_rules! so3_laws {
             // 180° apart: both arcs are equally short, and either is a valid answer, but the
             // half-way point must be 90° from both ends.
             let p = UnitQuaternion::<T>::identity();
-            let q = UnitQuaternion::from_axis_angle([T::zero(), T::zero(), T::one()], T::c(PI));
+            let q = UnitQuaternion::from_axis_angle([T::zero(), T::zero(), T::one()], T::c(PI)).unwrap();
             let m = p.slerp(q, T::c(0.5));
             assert!((f(p.angle_to(m)) - PI / 2.0).abs() <= 8.0 * eps::<T>());
             assert!((f(m.angle_to(q)) - PI / 2.0).abs() <= 8.0 * eps::<T>());

@@ -50,7 +50,7 @@ macro_rules! round_trips {
             #[test]
             fn rotvec_round_trip_gives_the_same_vector(v in rotvec()) {
                 let v = v.map(T::c);
-                let back = UnitQuaternion::from_rotvec(v).to_rotvec();
+                let back = UnitQuaternion::from_rotvec(v).unwrap().to_rotvec();
                 let scale = norm_f64(&vec3(v));
                 // Relative for tiny vectors, where the Taylor branch keeps every digit.
                 prop_assert!(max_diff(vec3(back), vec3(v)) <= 8.0 * eps::<T>() * scale.max(1e-300), "{:?} vs {:?}", back, v);
@@ -58,13 +58,13 @@ macro_rules! round_trips {
 
             #[test]
             fn rotvec_round_trip_gives_the_same_rotation(q in unit_quat::<T>()) {
-                let back = UnitQuaternion::from_rotvec(q.to_rotvec());
+                let back = UnitQuaternion::from_rotvec(q.to_rotvec()).unwrap();
                 prop_assert!(rot_dist(back, q) <= 8.0 * eps::<T>());
             }
 
             #[test]
             fn rotvec_is_the_axis_times_the_angle_in_zero_to_pi(n in unit3(), a in rotation_angle(), flip in any::<bool>()) {
-                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a));
+                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a)).unwrap();
                 let q = if flip { UnitQuaternion::new_unchecked(-q.quaternion()) } else { q };
                 let v = vec3(q.to_rotvec());
                 let a = f(T::c(a));
@@ -86,7 +86,7 @@ macro_rules! round_trips {
                 prop_assume!(a > 0.0);
                 let (s, c) = (a / 2.0).sin_cos();
                 let exact = [c, s * vf[0] / a, s * vf[1] / a, s * vf[2] / a];
-                let got = wxyz(UnitQuaternion::from_rotvec(v).quaternion());
+                let got = wxyz(UnitQuaternion::from_rotvec(v).unwrap().quaternion());
                 prop_assert!(max_diff(got, exact) <= 4.0 * eps::<T>(), "{:?} vs {:?}", got, exact);
                 for k in 1..4 {
                     prop_assert!((got[k] - exact[k]).abs() <= 4.0 * eps::<T>() * exact[k].abs().max(1e-300), "component {}", k);
@@ -96,7 +96,7 @@ macro_rules! round_trips {
             #[test]
             fn rotvec_of_a_composition_about_one_axis_adds_angles(n in unit3(), a in 0.0f64..1.5, b in 0.0f64..1.5) {
                 let (va, vb) = (n.map(|c| T::c(c * a)), n.map(|c| T::c(c * b)));
-                let q = UnitQuaternion::from_rotvec(va) * UnitQuaternion::from_rotvec(vb);
+                let q = UnitQuaternion::from_rotvec(va).unwrap() * UnitQuaternion::from_rotvec(vb).unwrap();
                 let sum: [f64; 3] = core::array::from_fn(|k| f(va[k]) + f(vb[k]));
                 prop_assert!(max_diff(vec3(q.to_rotvec()), sum) <= 16.0 * eps::<T>());
             }
@@ -105,12 +105,12 @@ macro_rules! round_trips {
             fn mrp_round_trip_gives_the_same_rotation(q in unit_quat::<T>()) {
                 let p = q.to_mrp();
                 prop_assert!(norm_f64(&vec3(p)) <= 1.0 + 4.0 * eps::<T>(), "the shadow set is never returned");
-                prop_assert!(rot_dist(UnitQuaternion::from_mrp(p), q) <= 8.0 * eps::<T>());
+                prop_assert!(rot_dist(UnitQuaternion::from_mrp(p).unwrap(), q) <= 8.0 * eps::<T>());
             }
 
             #[test]
             fn mrp_is_the_axis_times_tan_of_a_quarter_angle(n in unit3(), a in rotation_angle()) {
-                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a));
+                let q = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a)).unwrap();
                 let a = f(T::c(a));
                 // Past π (f32's nearest π is above it) the MRP of norm ≤ 1 is that of 2π − a about −n.
                 let exact = if a > PI { n.map(|c| -c * ((2.0 * PI - a) / 4.0).tan()) } else { n.map(|c| c * (a / 4.0).tan()) };
@@ -121,14 +121,14 @@ macro_rules! round_trips {
             fn mrp_inside_the_unit_ball_round_trips(p in [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]) {
                 prop_assume!(norm_f64(&p) < 1.0 - 1e-3);
                 let p = p.map(T::c);
-                let back = UnitQuaternion::from_mrp(p).to_mrp();
+                let back = UnitQuaternion::from_mrp(p).unwrap().to_mrp();
                 prop_assert!(max_diff(vec3(back), vec3(p)) <= 8.0 * eps::<T>());
             }
         }
 
         #[test]
         fn from_rotvec_of_zero_is_the_identity_and_back() {
-            let q = UnitQuaternion::<T>::from_rotvec([T::zero(); 3]);
+            let q = UnitQuaternion::<T>::from_rotvec([T::zero(); 3]).unwrap();
             assert_eq!(q, UnitQuaternion::identity());
             assert_eq!(q.to_rotvec(), [T::zero(); 3]);
             assert_eq!(q.to_mrp(), [T::zero(); 3]);
@@ -139,7 +139,7 @@ macro_rules! round_trips {
             for axis in 0..3 {
                 let mut v = [T::zero(); 3];
                 v[axis] = T::c(PI);
-                let back = UnitQuaternion::from_rotvec(v).to_rotvec();
+                let back = UnitQuaternion::from_rotvec(v).unwrap().to_rotvec();
                 assert!((norm_f64(&vec3(back)) - PI).abs() <= 4.0 * eps::<T>());
                 // At exactly π, v and −v are the same rotation; either may come back.
                 assert!((f(back[axis]).abs() - PI).abs() <= 4.0 * eps::<T>(), "{back:?}");
@@ -156,7 +156,7 @@ macro_rules! round_trips {
                     n[axis] = 1.0;
                     let m = rodrigues(n, a).map(|r| r.map(T::c));
                     let q = UnitQuaternion::try_from_matrix(&m).unwrap();
-                    let exact = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a));
+                    let exact = UnitQuaternion::from_axis_angle(n.map(T::c), T::c(a)).unwrap();
                     assert!(rot_dist(q, exact) <= 8.0 * eps::<T>(), "axis {axis}, π − 1e-{k}: {q:?}");
                 }
             }
@@ -177,7 +177,7 @@ mod with_f64 {
 #[test]
 fn from_rotvec_of_an_overflowing_vector_is_unit() {
     let v = [-1.797692702900556e308_f64, -8.549023623473574e304, -8.229185841591625e304];
-    let q = rotkit::UnitQuaternion::from_rotvec(v).quaternion();
+    let q = rotkit::UnitQuaternion::from_rotvec(v).unwrap().quaternion();
     let n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
     assert!(((n2 - 1.0) / (n2.sqrt() + 1.0)).abs() <= 2.0 * f64::EPSILON, "{q:?}");
 }

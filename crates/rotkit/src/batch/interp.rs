@@ -3,6 +3,7 @@
 //! Keyframe times are `&[T]`, one per keyframe; query times one per output row.
 
 use super::try_map;
+use alloc::vec::Vec;
 use crate::so2::stats::{align_vectors_2d, circular_mean};
 use crate::so3::align::align_vectors;
 use crate::so3::{mean, spline};
@@ -28,7 +29,7 @@ fn o<T: Real>(u: UnitQuaternion<T>) -> Q<T> {
 pub fn mean_xyzw<T: Real>(q: &[Q<T>], weights: Option<&[T]>, out: &mut [Q<T>]) -> Result<(), Fail> {
     let g = out.len();
     if g == 0 || !q.len().is_multiple_of(g) {
-        return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", q.len()))));
+        return Err((0, Error::LengthMismatch { what: "rotations (a multiple of the groups)", expected: g, got: q.len() }));
     }
     let k = q.len() / g;
     let ids: Vec<usize> = (0..g).collect();
@@ -112,7 +113,7 @@ pub fn spline_derivative<T: Real>(times: &[T], c: &[[T; 9]], order: u8, t: &[T],
     match order {
         1 => try_map(t, out, |&t| spline::cubic_rate(times, &p, t)),
         2 => try_map(t, out, |&t| spline::cubic_acceleration(times, &p, t)),
-        _ => Err((0, Error::Invalid(format!("`order` must be 0, 1 or 2; got {order}")))),
+        _ => Err((0, Error::BadOption { what: "the derivative order", expected: "0, 1 or 2", got: order as i64 })),
     }
 }
 
@@ -120,7 +121,7 @@ pub fn spline_derivative<T: Real>(times: &[T], c: &[[T; 9]], order: u8, t: &[T],
 pub fn mean_so2<T: Real>(z: &[[T; 2]], weights: Option<&[T]>, out: &mut [[T; 2]]) -> Result<(), Fail> {
     let g = out.len();
     if g == 0 || !z.len().is_multiple_of(g) {
-        return Err((0, Error::Invalid(format!("{} rotations do not split into {g} equal groups", z.len()))));
+        return Err((0, Error::LengthMismatch { what: "rotations (a multiple of the groups)", expected: g, got: z.len() }));
     }
     let k = z.len() / g;
     let ids: Vec<usize> = (0..g).collect();

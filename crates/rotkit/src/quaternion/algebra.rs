@@ -1,6 +1,7 @@
 //! Conjugate, norm, dot product, inverse and normalization (the notes §9).
 
 use super::Quaternion;
+use crate::lanes::{Lane, Mask};
 use crate::scalar::norm4;
 use crate::{Error, Real, Result};
 
@@ -27,7 +28,7 @@ impl<T: Real> Quaternion<T> {
     /// (2·10⁵ samples, 80-bit reference; scipy, which sums x, y, z, w, 0.50).
     #[inline(always)]
     pub fn norm2(self) -> T {
-        self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w
+        T::narrow(self.wide().norm2_lanes())
     }
 
     /// `|q|`, computed without overflow or underflow for any finite components
@@ -37,10 +38,16 @@ impl<T: Real> Quaternion<T> {
         norm4(self.x, self.y, self.z, self.w)
     }
 
-    /// The Euclidean dot product of the 4-vectors.
+    /// The Euclidean dot product of the 4-vectors, `w p_w + x p_x + y p_y + z p_z`.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// assert_eq!(Quaternion::new(1.0, 2.0, 3.0, 4.0).dot(Quaternion::new(1.0, 0.0, -1.0, 0.5)), 0.0);
+    /// ```
     #[inline(always)]
     pub fn dot(self, q: Self) -> T {
-        self.w * q.w + self.x * q.x + self.y * q.y + self.z * q.z
+        let (p, q) = (self.wide(), q.wide());
+        T::narrow(p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z)
     }
 
     /// `q⁻¹ = q*/|q|²` (the notes print `q*/|q|`; see ERRATA.md §9).
@@ -58,22 +65,24 @@ impl<T: Real> Quaternion<T> {
     #[inline(always)]
     pub fn inverse(self) -> Self {
         // Divide by |q| twice instead of by |q|² so that norms near 1e±154 do not overflow.
-        let n = self.norm();
-        (self.conj() / n) / n
+        let q = self.wide();
+        let n = norm4(q.x, q.y, q.z, q.w);
+        let r = q.conj_lanes();
+        Self::narrowed(Quaternion::new(r.w / n / n, r.x / n / n, r.y / n / n, r.z / n / n))
     }
 
     /// [`inverse`](Self::inverse), or an error for a zero or non-finite quaternion.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::ZeroNorm`], or [`Error::Overflow`] when `|q|` is so
+    /// small that `1/|q|` overflows `T` (a float32 quaternion of norm 1e-20).
     pub fn try_inverse(self) -> Result<Self> {
         self.check("quaternion")?;
         let inv = self.inverse();
         if inv.is_finite() {
             Ok(inv)
         } else {
-            // |q| so small that 1/|q|² overflows.
-            Err(Error::Invalid(format!(
-                "quaternion norm {:e} is too small to invert in this precision",
-                self.norm().to_f64().unwrap_or(0.0)
-            )))
+            Err(Error::Overflow { what: "the inverse" })
         }
     }
 
@@ -84,17 +93,7 @@ impl<T: Real> Quaternion<T> {
     /// [`try_normalize`](Self::try_normalize) to get an error instead.
     #[inline(always)]
     pub fn normalize(self) -> Self {
-        let n = self.norm();
-        // Dividing by a normal |q| keeps full precision; only an overflowing or
-        // subnormal norm needs the scaled path.
-        if n.is_finite() && n >= T::min_positive_value() {
-            return self / n;
-        }
-        // |q| overflows (components near T::MAX) or is subnormal, where it rounds to a few
-        // bits: scale by the largest component first, so the result is still unit.
-        let m = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
-        let s = self / m;
-        s / s.norm()
+        Self::narrowed(normalize_lanes(self.wide()))
     }
 
     /// [`normalize`](Self::normalize), or an error for a zero or non-finite quaternion.
@@ -121,4 +120,26 @@ impl<T: Real> Quaternion<T> {
         }
         Ok(())
     }
+}
+
+/// `q/|q|` in f64 lanes, for any finite non-zero `q`.
+///
+/// Where `|q|²` is finite and at least `4 · MIN_POSITIVE` it is `q / √|q|²`. Otherwise
+/// `|q|` overflows, or is subnormal and would keep only a few bits: `q` is first scaled
+/// by `2⁶⁰⁰` or `2⁻⁶⁰⁰` (exactly, a power of two), as in [`norm4_lanes`](crate::scalar::norm4_lanes).
+/// The scaled path runs only when some lane needs it, and gives the same bits as the
+/// plain one where both apply (a scale of 1).
+#[inline(always)]
+pub(crate) fn normalize_lanes<L: Lane>(q: Quaternion<L>) -> Quaternion<L> {
+    let n2 = q.norm2_lanes();
+    let tiny = n2.lt(q.w.splat(4.0 * f64::MIN_POSITIVE));
+    let huge = !n2.is_finite();
+    let q = if (tiny | huge).any() {
+        let (up, down, one) = (q.w.splat(f64::from_bits(0x657 << 52)), q.w.splat(f64::from_bits(0x1a7 << 52)), q.w.splat(1.0));
+        q.scale(L::select(tiny, up, L::select(huge, down, one)))
+    } else {
+        q
+    };
+    let n = q.norm2_lanes().sqrt();
+    Quaternion { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n }
 }

@@ -5,6 +5,8 @@ use crate::scalar::{norm3, sinc};
 use crate::Real;
 
 /// # Exponential map
+///
+/// Computed in f64 and rounded once to `T` (see [`Real`]).
 impl<T: Real> Quaternion<T> {
     /// `exp(w + v) = e^w (cos|v| + sin|v| v/|v|)`.
     ///
@@ -19,6 +21,11 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn exp(self) -> Self {
+        Self::narrowed(self.wide().exp_in())
+    }
+
+    #[inline]
+    fn exp_in(self) -> Self {
         let n = norm3(self.x, self.y, self.z);
         let ew = self.w.exp();
         let s = ew * sinc(n);
@@ -40,6 +47,11 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn log(self) -> Self {
+        Self::narrowed(self.wide().log_in())
+    }
+
+    #[inline]
+    fn log_in(self) -> Self {
         let n = norm3(self.x, self.y, self.z);
         let qn = self.norm();
         let lw = if qn.is_finite() {
@@ -81,9 +93,10 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn powf(self, t: T) -> Self {
-        if self == Self::zero() {
-            return if t > T::zero() { Self::zero() } else { (self.log() * t).exp() };
+        let (q, t) = (self.wide(), t.widen());
+        if q == Quaternion::zero() && t > 0.0 {
+            return Self::zero();
         }
-        (self.log() * t).exp()
+        Self::narrowed((q.log_in() * t).exp_in())
     }
 }

@@ -3,6 +3,9 @@
 use super::Quaternion;
 use crate::Real;
 use core::fmt;
+#[cfg(not(feature = "std"))]
+#[allow(unused_imports)]
+use num_traits::Float as _;
 
 /// One component. `-0` prints as `0`. Without a precision, magnitudes below 1e-4
 /// or from 1e16 up use an exponent (`2.220446049250313e-16`), as Python's `repr`

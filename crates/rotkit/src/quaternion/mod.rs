@@ -16,6 +16,7 @@ mod fmt;
 mod matrix;
 mod ops;
 
+use crate::lanes::Lane;
 use crate::Real;
 
 /// A quaternion `w + x i + y j + z k`, not necessarily of unit norm.
@@ -26,14 +27,18 @@ use crate::Real;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct Quaternion<T> {
+    /// The real (scalar) part.
     pub w: T,
+    /// The coefficient of `i`.
     pub x: T,
+    /// The coefficient of `j`.
     pub y: T,
+    /// The coefficient of `k`.
     pub z: T,
 }
 
-/// # Construction
-impl<T: Real> Quaternion<T> {
+/// # Construction and storage orders
+impl<T: Copy> Quaternion<T> {
     /// `w + x i + y j + z k`.
     ///
     /// ```
@@ -68,12 +73,6 @@ impl<T: Real> Quaternion<T> {
         Self::new(w, v[0], v[1], v[2])
     }
 
-    /// A pure quaternion `0 + v`, the form a vector takes in `q v q*`.
-    #[inline(always)]
-    pub fn pure(v: [T; 3]) -> Self {
-        Self::from_scalar_vector(T::zero(), v)
-    }
-
     /// `[w, x, y, z]`.
     #[inline(always)]
     pub fn to_wxyz(self) -> [T; 4] {
@@ -96,6 +95,15 @@ impl<T: Real> Quaternion<T> {
     #[inline(always)]
     pub fn vector(self) -> [T; 3] {
         [self.x, self.y, self.z]
+    }
+}
+
+/// # Constants and conversions
+impl<T: Real> Quaternion<T> {
+    /// A pure quaternion `0 + v`, the form a vector takes in `q v q*`.
+    #[inline(always)]
+    pub fn pure(v: [T; 3]) -> Self {
+        Self::from_scalar_vector(T::zero(), v)
     }
 
     /// `1`.
@@ -123,5 +131,44 @@ impl<T: Real> Quaternion<T> {
     #[inline(always)]
     pub fn is_finite(self) -> bool {
         self.w.is_finite() && self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+
+    /// The components as f64 (exact): what the formulas compute with.
+    #[inline(always)]
+    pub(crate) fn wide(self) -> Quaternion<f64> {
+        Quaternion::new(self.w.widen(), self.x.widen(), self.y.widen(), self.z.widen())
+    }
+
+    /// `q` rounded to `T`, component by component.
+    #[inline(always)]
+    pub(crate) fn narrowed(q: Quaternion<f64>) -> Self {
+        Self::new(T::narrow(q.w), T::narrow(q.x), T::narrow(q.y), T::narrow(q.z))
+    }
+}
+
+/// # Lane arithmetic (the formulas' building blocks)
+impl<L: Lane> Quaternion<L> {
+    /// `|q|² = ((x² + y²) + z²) + w²` (see [`Quaternion::norm2`] for the order).
+    #[inline(always)]
+    pub(crate) fn norm2_lanes(self) -> L {
+        self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w
+    }
+
+    /// `q s` for a real `s`.
+    #[inline(always)]
+    pub(crate) fn scale(self, s: L) -> Self {
+        Quaternion { w: self.w * s, x: self.x * s, y: self.y * s, z: self.z * s }
+    }
+
+    /// The conjugate `w − v`.
+    #[inline(always)]
+    pub(crate) fn conj_lanes(self) -> Self {
+        Quaternion { w: self.w, x: -self.x, y: -self.y, z: -self.z }
+    }
+
+    /// `−q` where `m` holds.
+    #[inline(always)]
+    pub(crate) fn neg_if(self, m: L::Mask) -> Self {
+        Quaternion { w: self.w.neg_if(m), x: self.x.neg_if(m), y: self.y.neg_if(m), z: self.z.neg_if(m) }
     }
 }

@@ -8,25 +8,27 @@
 //! | `-q`       | negation                             |
 //! | `q * s`    | scaling by a real `s`                |
 //! | `q / s`    | division by a real `s`               |
+//! | `p *= q`, `p += q`, `p -= q`, `q *= s`, `q /= s` | the same, in place |
 
 use super::Quaternion;
 use crate::Real;
-use core::ops::{Add, Div, Mul, Neg, Sub};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 impl<T: Real> Mul for Quaternion<T> {
     type Output = Self;
     /// The Hamilton product of the notes §7.2:
-    /// `(ae − bf − cg − dh, be + af − dg + ch, ce + df + ag − bh, de − cf + bg + ah)`.
+    /// `(ae − bf − cg − dh, be + af − dg + ch, ce + df + ag − bh, de − cf + bg + ah)`,
+    /// computed in f64 as pairs of fused products (`so3::formulas::hamilton`, the
+    /// product every rotation formula uses) and rounded once to `T`.
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let p = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(p * Quaternion::new(0.0, 5.0, 6.0, 0.0), Quaternion::new(-28.0, -19.0, 26.0, -3.0));
+    /// ```
     #[inline(always)]
     fn mul(self, q: Self) -> Self {
-        let (a, b, c, d) = (self.w, self.x, self.y, self.z);
-        let (e, f, g, h) = (q.w, q.x, q.y, q.z);
-        Self::new(
-            a * e - b * f - c * g - d * h,
-            b * e + a * f - d * g + c * h,
-            c * e + d * f + a * g - b * h,
-            d * e - c * f + b * g + a * h,
-        )
+        Self::narrowed(crate::so3::formulas::hamilton(self.wide(), q.wide()))
     }
 }
 
@@ -85,3 +87,19 @@ impl Mul<Quaternion<f32>> for f32 {
         q * self
     }
 }
+
+macro_rules! assign {
+    ($tr:ident, $f:ident, $op:tt, $rhs:ty) => {
+        impl<T: Real> $tr<$rhs> for Quaternion<T> {
+            #[inline(always)]
+            fn $f(&mut self, r: $rhs) {
+                *self = *self $op r;
+            }
+        }
+    };
+}
+assign!(MulAssign, mul_assign, *, Quaternion<T>);
+assign!(AddAssign, add_assign, +, Quaternion<T>);
+assign!(SubAssign, sub_assign, -, Quaternion<T>);
+assign!(MulAssign, mul_assign, *, T);
+assign!(DivAssign, div_assign, /, T);

@@ -3,10 +3,22 @@
 //! A rotation by θ is `e^{iθ} = cos θ + i sin θ`; turning a point `a + bi` is the
 //! complex product `e^{iθ}(a + bi)`, the same numbers as the matrix
 //! `[[cos θ, −sin θ], [sin θ, cos θ]] · [a, b]`.
+//!
+//! | expression | meaning                                      |
+//! |------------|----------------------------------------------|
+//! | `a * b`    | composition (the angles add)                 |
+//! | `a *= b`   | `a = a * b`                                  |
+//! | `r * p`    | the point `p: [T; 2]` turned counter-clockwise |
+//!
+//! Every method computes in f64 and rounds once to `T`, as the batch kernels do.
 
 pub mod stats;
 use crate::{Error, Real, Result};
+use core::ops::{Mul, MulAssign};
 use num_complex::Complex;
+#[cfg(not(feature = "std"))]
+#[allow(unused_imports)]
+use num_traits::Float as _;
 
 /// The 2×2 real matrix of multiplication by `z = a + bi`: `[[a, −b], [b, a]]` (the notes §5).
 ///
@@ -21,11 +33,32 @@ pub fn complex_matrix<T: Real>(z: Complex<T>) -> [[T; 2]; 2] {
 
 /// A rotation of the plane, stored as a unit complex number `cos θ + i sin θ`.
 ///
-/// Invariant: `|z| = 1` within a few ulps. Constructors normalize;
+/// # Invariant
+/// `|z| = 1` within a few ulps. Constructors normalize or return an error;
 /// [`new_unchecked`](Self::new_unchecked) trusts the caller.
+///
+/// # Example
+/// ```
+/// use rotkit::UnitComplex;
+/// // The notes §3: (2 − 2i) turned 30° (errata: 2.7320508 − 0.7320508i).
+/// let r = UnitComplex::from_angle(30f64.to_radians());
+/// let [x, y] = r * [2.0, -2.0];
+/// assert!((x - 2.7320508075688772).abs() < 1e-15 && (y + 0.7320508075688772).abs() < 1e-15);
+/// assert!(((r * r).angle() - 60f64.to_radians()).abs() < 1e-15);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(transparent)]
 pub struct UnitComplex<T>(Complex<T>);
+
+#[inline(always)]
+fn wide<T: Real>(z: Complex<T>) -> Complex<f64> {
+    Complex::new(z.re.widen(), z.im.widen())
+}
+
+#[inline(always)]
+fn narrow<T: Real>(z: Complex<f64>) -> Complex<T> {
+    Complex::new(T::narrow(z.re), T::narrow(z.im))
+}
 
 /// # Construction
 impl<T: Real> UnitComplex<T> {
@@ -34,21 +67,26 @@ impl<T: Real> UnitComplex<T> {
         Self(Complex::new(T::one(), T::zero()))
     }
 
-    /// `e^{iθ}`, θ in radians, counter-clockwise.
-    ///
-    /// ```
-    /// use rotkit::UnitComplex;
-    /// use num_complex::Complex;
-    /// let p = UnitComplex::from_angle(30f64.to_radians()).rotate(Complex::new(2.0, -2.0));
-    /// assert!((p.re - 2.7320508075688772).abs() < 1e-15 && (p.im + 0.7320508075688772).abs() < 1e-15);
-    /// ```
+    /// `e^{iθ}`, θ in radians, counter-clockwise. A non-finite θ gives a non-finite
+    /// number; [`try_from_angle`](Self::try_from_angle) checks.
     #[inline(always)]
     pub fn from_angle(theta: T) -> Self {
-        let (s, c) = theta.sin_cos();
-        Self(Complex::new(c, s))
+        let (s, c) = theta.widen().sin_cos();
+        Self(narrow(Complex::new(c, s)))
+    }
+
+    /// [`from_angle`](Self::from_angle), or [`Error::NonFinite`] for a NaN or infinite θ.
+    pub fn try_from_angle(theta: T) -> Result<Self> {
+        if !theta.is_finite() {
+            return Err(Error::NonFinite { what: "angle" });
+        }
+        Ok(Self::from_angle(theta))
     }
 
     /// `z/|z|`, or an error for zero or non-finite `z`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::ZeroNorm`].
     #[inline]
     pub fn try_from_complex(z: Complex<T>) -> Result<Self> {
         if !(z.re.is_finite() && z.im.is_finite()) {
@@ -58,13 +96,17 @@ impl<T: Real> UnitComplex<T> {
             return Err(Error::ZeroNorm { what: "complex number" });
         }
         // Scale by the larger part first: |z| of a subnormal z rounds to a few bits.
+        let z = wide(z);
         let m = z.re.abs().max(z.im.abs());
         let (re, im) = (z.re / m, z.im / m);
         let n = re.hypot(im);
-        Ok(Self(Complex::new(re / n, im / n)))
+        Ok(Self(narrow(Complex::new(re / n, im / n))))
     }
 
     /// Trusts that `|z| = 1`.
+    ///
+    /// # Preconditions
+    /// `z` is finite with unit modulus to a few ulps.
     #[inline(always)]
     pub fn new_unchecked(z: Complex<T>) -> Self {
         Self(z)
@@ -73,30 +115,30 @@ impl<T: Real> UnitComplex<T> {
     /// From a 2×2 rotation matrix (row-major).
     ///
     /// A matrix within `tol` of orthogonal (`‖MᵀM − I‖_F ≤ tol`) is projected to the
-    /// nearest rotation, whose angle is `atan2(m10 − m01, m00 + m11)`. A reflection or
-    /// singular matrix, or one further from orthogonal, is an error.
+    /// nearest rotation, whose angle is `atan2(m10 − m01, m00 + m11)`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::NotARotation`] (`det ≤ 0`), or
+    /// [`Error::NotOrthogonal`] for a matrix further than `tol` from orthogonal.
     pub fn try_from_matrix(m: [[T; 2]; 2], tol: T) -> Result<Self> {
-        let [[a, b], [c, d]] = m;
-        if !(a.is_finite() && b.is_finite() && c.is_finite() && d.is_finite()) {
+        if !m.iter().flatten().all(|v| v.is_finite()) {
             return Err(Error::NonFinite { what: "matrix" });
         }
+        let [[a, b], [c, d]] = m.map(|r| r.map(T::widen));
         let det = a * d - b * c;
-        if !(det > T::zero()) {
-            return Err(Error::NotProperRotation { det: det.to_f64().unwrap_or(f64::NAN) });
+        if !(det > 0.0) {
+            return Err(Error::NotARotation { det });
         }
         // MᵀM − I
-        let e00 = a * a + c * c - T::one();
+        let e00 = a * a + c * c - 1.0;
         let e01 = a * b + c * d;
-        let e11 = b * b + d * d - T::one();
-        let residual = (e00 * e00 + T::c(2.0) * e01 * e01 + e11 * e11).sqrt();
-        if residual > tol {
-            return Err(Error::NotOrthogonal {
-                residual: residual.to_f64().unwrap_or(f64::NAN),
-                tol: tol.to_f64().unwrap_or(f64::NAN),
-            });
+        let e11 = b * b + d * d - 1.0;
+        let residual = (e00 * e00 + 2.0 * e01 * e01 + e11 * e11).sqrt();
+        if residual > tol.widen() {
+            return Err(Error::NotOrthogonal { residual, tol: tol.widen() });
         }
         // The polar factor of a 2×2 matrix with det > 0 is the rotation by this angle.
-        Self::try_from_complex(Complex::new(a + d, c - b))
+        UnitComplex::<f64>::try_from_complex(Complex::new(a + d, c - b)).map(|z| Self(narrow(z.0)))
     }
 }
 
@@ -105,7 +147,8 @@ impl<T: Real> UnitComplex<T> {
     /// The angle in (−π, π].
     #[inline(always)]
     pub fn angle(self) -> T {
-        self.0.im.atan2(self.0.re)
+        let z = wide(self.0);
+        T::narrow(z.im.atan2(z.re))
     }
 
     /// `cos θ + i sin θ`.
@@ -126,20 +169,20 @@ impl<T: Real> UnitComplex<T> {
     /// Turns the point `p` (as a complex number) counter-clockwise by this rotation.
     #[inline(always)]
     pub fn rotate(self, p: Complex<T>) -> Complex<T> {
-        self.0 * p
+        narrow(wide(self.0) * wide(p))
     }
 
-    /// Turns the point `[x, y]`.
+    /// Turns the point `[x, y]` (also `r * p`).
     #[inline(always)]
     pub fn rotate_xy(self, p: [T; 2]) -> [T; 2] {
         let r = self.rotate(Complex::new(p[0], p[1]));
         [r.re, r.im]
     }
 
-    /// `self` after `other`: the angles add.
+    /// `self` after `other`: the angles add (also `self * other`).
     #[inline(always)]
     pub fn compose(self, other: Self) -> Self {
-        Self(self.0 * other.0)
+        Self(narrow(wide(self.0) * wide(other.0)))
     }
 
     /// The inverse rotation, the conjugate.
@@ -151,20 +194,75 @@ impl<T: Real> UnitComplex<T> {
     /// Rotation by `t·θ`, with θ in (−π, π].
     #[inline(always)]
     pub fn powf(self, t: T) -> Self {
-        Self::from_angle(self.angle() * t)
+        let z = wide(self.0);
+        let (s, c) = (z.im.atan2(z.re) * t.widen()).sin_cos();
+        Self(narrow(Complex::new(c, s)))
     }
 
     /// The unsigned angle between the rotations, in [0, π].
     #[inline(always)]
     pub fn angle_to(self, other: Self) -> T {
-        self.inverse().compose(other).angle().abs()
+        let d = wide(self.0).conj() * wide(other.0);
+        T::narrow(d.im.atan2(d.re).abs())
     }
 
     /// Interpolates along the shorter arc: `t = 0` gives `self`, `t = 1` gives `other`.
     /// At exactly opposite rotations the turn is counter-clockwise.
+    ///
+    /// ```
+    /// use rotkit::UnitComplex;
+    /// let (a, b) = (UnitComplex::from_angle(0.2_f64), UnitComplex::from_angle(-0.4));
+    /// assert!((a.slerp(b, 0.5).angle() + 0.1).abs() < 1e-16);
+    /// ```
     #[inline(always)]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let delta = self.inverse().compose(other).angle();
-        self.compose(Self::from_angle(delta * t))
+        let (a, b) = (wide(self.0), wide(other.0));
+        let d = a.conj() * b;
+        let (s, c) = (d.im.atan2(d.re) * t.widen()).sin_cos();
+        Self(narrow(a * Complex::new(c, s)))
+    }
+}
+
+impl<T: Real> Default for UnitComplex<T> {
+    /// The identity.
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl<T: Real> Mul for UnitComplex<T> {
+    type Output = Self;
+    /// [`compose`](UnitComplex::compose).
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        self.compose(o)
+    }
+}
+
+impl<T: Real> MulAssign for UnitComplex<T> {
+    #[inline(always)]
+    fn mul_assign(&mut self, o: Self) {
+        *self = self.compose(o);
+    }
+}
+
+impl<T: Real> Mul<[T; 2]> for UnitComplex<T> {
+    type Output = [T; 2];
+    /// [`rotate_xy`](UnitComplex::rotate_xy).
+    #[inline(always)]
+    fn mul(self, p: [T; 2]) -> [T; 2] {
+        self.rotate_xy(p)
+    }
+}
+
+impl<T: Real> core::fmt::Display for UnitComplex<T> {
+    /// `re + im i` (`0.5 - 0.8660254037844386i`); a precision applies to both parts.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let (re, im) = (self.0.re, self.0.im);
+        let (sign, im) = if im < T::zero() { ('-', -im) } else { ('+', im) };
+        match f.precision() {
+            Some(p) => write!(f, "{re:.p$} {sign} {im:.p$}i"),
+            None => write!(f, "{re} {sign} {im}i"),
+        }
     }
 }

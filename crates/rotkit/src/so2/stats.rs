@@ -3,6 +3,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > y)` is deliberate: it is also true for NaN.
 
 use super::UnitComplex;
+use crate::error::WeightError;
 use crate::{Error, Real, Result};
 use num_complex::Complex;
 
@@ -22,33 +23,30 @@ use num_complex::Complex;
 /// ```
 pub fn circular_mean<T: Real>(z: &[UnitComplex<T>], weights: Option<&[T]>) -> Result<UnitComplex<T>> {
     if z.is_empty() {
-        return Err(Error::Invalid("Mean of an empty rotation set is undefined.".into()));
+        return Err(Error::TooFew { what: "rotations to average", min: 1, got: 0 });
     }
     if let Some(w) = weights {
         if w.len() != z.len() {
-            return Err(Error::Invalid(format!(
-                "Expected `weights` to have number of values equal to number of rotations, got {} values and {} rotations.",
-                w.len(),
-                z.len()
-            )));
+            return Err(Error::LengthMismatch { what: "weights (one per rotation)", expected: z.len(), got: w.len() });
         }
     }
     let (mut s, mut total) = (Complex::new(T::zero(), T::zero()), T::zero());
     for (i, u) in z.iter().enumerate() {
         let w = weights.map_or(T::one(), |w| w[i]);
-        if !(w >= T::zero()) || !w.is_finite() {
-            return Err(Error::Invalid(format!("`weights` must be non-negative and finite; weights[{i}] is {w}")));
+        if !(w >= T::zero()) {
+            return Err(WeightError::Negative { index: i, value: w.to_f64().unwrap_or(f64::NAN) }.into());
+        }
+        if !w.is_finite() {
+            return Err(WeightError::NonFinite { index: i, value: w.to_f64().unwrap_or(f64::NAN) }.into());
         }
         s = s + u.complex() * w;
         total = total + w;
     }
     if total == T::zero() {
-        return Err(Error::Invalid("`weights` must not all be zero: the mean of nothing is undefined".into()));
+        return Err(WeightError::AllZero.into());
     }
     if s.re.hypot(s.im) <= T::c(16.0) * T::eps() * total {
-        return Err(Error::Invalid(
-            "the mean rotation is not unique: the weighted sum of the unit complex numbers is zero".into(),
-        ));
+        return Err(Error::NotUnique { what: "the mean" });
     }
     UnitComplex::try_from_complex(s)
 }
@@ -68,28 +66,25 @@ pub fn circular_mean<T: Real>(z: &[UnitComplex<T>], weights: Option<&[T]>) -> Re
 pub fn align_vectors_2d<T: Real>(a: &[[T; 2]], b: &[[T; 2]], weights: Option<&[T]>) -> Result<(UnitComplex<T>, T)> {
     let n = a.len();
     if b.len() != n {
-        return Err(Error::Invalid(format!("Expected inputs `a` and `b` to have the same number of vectors, got {n} and {}", b.len())));
+        return Err(Error::LengthMismatch { what: "vectors in b (one per vector in a)", expected: n, got: b.len() });
     }
     if n == 0 {
-        return Err(Error::Invalid("Expected at least one vector pair in `a` and `b`, got 0".into()));
+        return Err(Error::TooFew { what: "vector pairs", min: 1, got: 0 });
     }
-    for (name, v) in [("a", a), ("b", b)] {
-        if let Some(i) = v.iter().position(|x| !(x[0].is_finite() && x[1].is_finite())) {
-            return Err(Error::Invalid(format!("`{name}`[{i}] has a non-finite component; expected finite vectors")));
+    for (name, v) in [("vector in a", a), ("vector in b", b)] {
+        if v.iter().any(|x| !(x[0].is_finite() && x[1].is_finite())) {
+            return Err(Error::NonFinite { what: name });
         }
     }
     if let Some(w) = weights {
         if w.len() != n {
-            return Err(Error::Invalid(format!(
-                "Expected `weights` to have number of values equal to number of input vectors, got {} values and {n} vectors.",
-                w.len()
-            )));
+            return Err(Error::LengthMismatch { what: "weights (one per vector pair)", expected: n, got: w.len() });
         }
         if let Some(i) = w.iter().position(|x| !(*x >= T::zero())) {
-            return Err(Error::Invalid(format!("`weights` may not contain negative values (or NaN); weights[{i}] is {}", w[i])));
+            return Err(WeightError::Negative { index: i, value: w[i].to_f64().unwrap_or(f64::NAN) }.into());
         }
         if w.iter().filter(|x| x.is_infinite()).count() > 1 {
-            return Err(Error::Invalid("Only one infinite weight is allowed".into()));
+            return Err(WeightError::TwoInfinite.into());
         }
     }
     let wt = |i: usize| weights.map_or(T::one(), |w| w[i]);
@@ -105,11 +100,7 @@ pub fn align_vectors_2d<T: Real>(a: &[[T; 2]], b: &[[T; 2]], weights: Option<&[T
         }),
     };
     if !(s.norm() > T::c(16.0) * T::eps() * scale) {
-        return Err(Error::Invalid(
-            "the optimal rotation is not uniquely defined for the given vectors: they are zero, zero-weighted, \
-             or their turns cancel"
-                .into(),
-        ));
+        return Err(Error::NotUnique { what: "the alignment" });
     }
     let z = UnitComplex::try_from_complex(s.conj())?;
     let mut ssd = T::zero();

@@ -5,7 +5,11 @@
 use super::{cross, dot3, UnitQuaternion};
 use crate::linalg::sym_eig;
 use crate::scalar::norm3;
+use crate::error::WeightError;
 use crate::{Error, Quaternion, Real, Result};
+#[cfg(not(feature = "std"))]
+#[allow(unused_imports)]
+use num_traits::Float as _;
 
 /// The result of [`align_vectors`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,33 +52,24 @@ pub fn align_vectors<T: Real>(
 ) -> Result<Alignment<T>> {
     let n = a.len();
     if b.len() != n {
-        return Err(Error::Invalid(format!(
-            "Expected inputs `a` and `b` to have same shapes, got {n} and {} vectors respectively.",
-            b.len()
-        )));
+        return Err(Error::LengthMismatch { what: "vectors in b (one per vector in a)", expected: n, got: b.len() });
     }
     if n == 0 {
-        return Err(Error::Invalid("Expected at least one vector pair in `a` and `b`, got 0".into()));
+        return Err(Error::TooFew { what: "vector pairs", min: 1, got: 0 });
     }
-    for (name, v) in [("a", a), ("b", b)] {
-        if let Some(i) = v.iter().position(|x| !(x[0].is_finite() && x[1].is_finite() && x[2].is_finite())) {
-            return Err(Error::Invalid(format!("`{name}`[{i}] has a non-finite component; expected finite vectors")));
+    for (name, v) in [("vector in a", a), ("vector in b", b)] {
+        if v.iter().any(|x| !(x[0].is_finite() && x[1].is_finite() && x[2].is_finite())) {
+            return Err(Error::NonFinite { what: name });
         }
     }
     let one = [T::one()];
     let w: &[T] = match weights {
         Some(w) => {
             if w.len() != n {
-                return Err(Error::Invalid(format!(
-                    "Expected `weights` to have number of values equal to number of input vectors, got {} values and {n} vectors.",
-                    w.len()
-                )));
+                return Err(Error::LengthMismatch { what: "weights (one per vector pair)", expected: n, got: w.len() });
             }
             if let Some(i) = w.iter().position(|x| !(*x >= T::zero())) {
-                return Err(Error::Invalid(format!(
-                    "`weights` may not contain negative values (or NaN); weights[{i}] is {}",
-                    w[i]
-                )));
+                return Err(WeightError::Negative { index: i, value: w[i].to_f64().unwrap_or(f64::NAN) }.into());
             }
             w
         }
@@ -83,13 +78,11 @@ pub fn align_vectors<T: Real>(
     let wt = |i: usize| if weights.is_some() { w[i] } else { T::one() };
     let n_inf = (0..n).filter(|&i| wt(i).is_infinite()).count();
     if n_inf > 1 {
-        return Err(Error::Invalid("Only one infinite weight is allowed".into()));
+        return Err(WeightError::TwoInfinite.into());
     }
     if n_inf == 1 || n == 1 {
         if want_sensitivity {
-            return Err(Error::Invalid(
-                "Cannot return sensitivity matrix with an infinite weight or one vector pair".into(),
-            ));
+            return Err(Error::Undefined { what: "the sensitivity matrix (with an infinite weight or one vector pair)" });
         }
         let p = if n == 1 { 0 } else { (0..n).position(|i| wt(i).is_infinite()).unwrap_or(0) };
         return align_primary(a, b, p, &wt);
@@ -135,11 +128,7 @@ fn align_davenport<T: Real>(
     // s₂ + s₃' = (λ₄ − λ₃)/2: zero exactly when the optimum is not unique.
     let scale = lam[3].abs().max(lam[0].abs());
     if !(lam[3] - lam[2] > T::c(32.0) * T::eps() * scale) {
-        return Err(Error::Invalid(
-            "the optimal rotation is not uniquely defined for the given vectors: they are all \
-             parallel (or zero, or zero-weighted); give two non-parallel vector pairs or an infinite weight"
-                .into(),
-        ));
+        return Err(Error::NotUnique { what: "the alignment" });
     }
     let q = Quaternion::from_wxyz([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
     let rotation = UnitQuaternion::try_new(q)?;
@@ -198,7 +187,7 @@ fn align_primary<T: Real>(a: &[[T; 3]], b: &[[T; 3]], p: usize, wt: &impl Fn(usi
     let (ap, bp) = (a[p], b[p]);
     let (na, nb) = (norm3(ap[0], ap[1], ap[2]), norm3(bp[0], bp[1], bp[2]));
     if na == T::zero() || nb == T::zero() {
-        return Err(Error::Invalid("Cannot align zero length primary vectors".into()));
+        return Err(Error::ZeroNorm { what: "primary vector" });
     }
     let ua = [ap[0] / na, ap[1] / na, ap[2] / na];
     let ub = [bp[0] / nb, bp[1] / nb, bp[2] / nb];
@@ -213,7 +202,8 @@ fn align_primary<T: Real>(a: &[[T; 3]], b: &[[T; 3]], p: usize, wt: &impl Fn(usi
         cs = cs + w * (dot3(c, a[i]) - dot3(c, ua) * dot3(a[i], ua));
     }
     let phi = sn.atan2(cs);
-    let rotation = if a.len() == 1 { q_pri } else { UnitQuaternion::from_axis_angle(ua, phi) * q_pri };
+    let about = UnitQuaternion::new_unchecked(Quaternion::narrowed(super::axis_angle(ua.map(T::widen), phi.widen())));
+    let rotation = if a.len() == 1 { q_pri } else { about * q_pri };
     // The primary pair is aligned exactly and left out of the rssd; a single
     // finite-weight pair keeps its weight.
     let mut ssd = T::zero();

@@ -80,7 +80,7 @@ fn frob<T: Real>(m: &M3<T>) -> T {
 fn inverse_transpose<T: Real>(m: &M3<T>) -> Result<M3<T>> {
     let d = det3(m);
     if !(d.abs() > T::zero()) || !d.is_finite() {
-        return Err(Error::NotProperRotation { det: d.to_f64().unwrap_or(f64::NAN) });
+        return Err(Error::NotARotation { det: d.to_f64().unwrap_or(f64::NAN) });
     }
     // (M⁻¹)ᵀ = cof(M)/det M.
     let c = |a: usize, b: usize, e: usize, f: usize| m[a][b] * m[e][f] - m[a][f] * m[e][b];
@@ -104,29 +104,18 @@ fn orthogonal_tol<T: Real>(data_eps: T) -> T {
 
 /// # Rotation matrices
 impl<T: Real> UnitQuaternion<T> {
-    /// The rotation matrix, row-major, with `M v == q v q*`:
+    /// The rotation matrix, row-major, with `M v == q v q*` (`formulas::to_matrix`: the
+    /// diagonal as differences of squares, so a quarter turn gives exact zeros).
     ///
-    /// ```text
-    /// [ w² + x² − y² − z²   2(xy − wz)          2(xz + wy)        ]
-    /// [ 2(xy + wz)          w² − x² + y² − z²   2(yz − wx)        ]
-    /// [ 2(xz − wy)          2(yz + wx)          w² − x² − y² + z² ]
     /// ```
-    ///
-    /// The diagonal is written as differences of squares rather than `1 − 2(y² + z²)`:
-    /// for a quarter turn such as `(w, z) = (√½, √½)` the squares cancel exactly and the
-    /// entry is exactly 0, where `1 − 2·0.5000000000000001` leaves 2.2e-16 (as scipy does).
+    /// use rotkit::UnitQuaternion;
+    /// let q = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+    /// assert_eq!(q.to_matrix()[2], [0.0, 0.0, 1.0]);
+    /// ```
     #[inline(always)]
     pub fn to_matrix(self) -> M3<T> {
-        let Quaternion { w, x, y, z } = self.0;
-        let two = T::c(2.0);
-        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
-        let (xy, xz, yz) = (x * y, x * z, y * z);
-        let (wx, wy, wz) = (w * x, w * y, w * z);
-        [
-            [xx - yy - zz + ww, two * (xy - wz), two * (xz + wy)],
-            [two * (xy + wz), -xx + yy - zz + ww, two * (yz - wx)],
-            [two * (xz - wy), two * (yz + wx), -xx - yy + zz + ww],
-        ]
+        let m = super::formulas::to_matrix(super::formulas::read_stored::<T, f64>(self.0.wide()));
+        m.map(|r| r.map(T::narrow))
     }
 
     /// From a proper orthogonal matrix, by Shepperd's method as refined by Markley
@@ -138,6 +127,12 @@ impl<T: Real> UnitQuaternion<T> {
     /// `m` is orthogonal with `det m = 1`. [`try_from_matrix`](Self::try_from_matrix) checks and projects.
     #[inline(always)]
     pub fn from_matrix_unchecked(m: &M3<T>) -> Self {
+        let q = UnitQuaternion::<f64>::shepperd(&m.map(|r| r.map(T::widen))).0;
+        Self(Quaternion::narrowed(q))
+    }
+
+    #[inline(always)]
+    fn shepperd(m: &M3<T>) -> Self {
         let one = T::one();
         let tr = m[0][0] + m[1][1] + m[2][2];
         let q = if tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2] {
@@ -179,15 +174,20 @@ impl<T: Real> UnitQuaternion<T> {
     /// let reflection = [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     /// assert!(UnitQuaternion::<f64>::try_from_matrix(&reflection).is_err());
     /// ```
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::NotARotation`] (`det ≤ 0` beyond rounding), or
+    /// [`Error::NotOrthogonal`] for a matrix too ill-conditioned to project.
     pub fn try_from_matrix(m: &M3<T>) -> Result<Self> {
-        Self::try_from_matrix_of(m, T::eps())
+        let q = UnitQuaternion::<f64>::try_from_matrix_in(&m.map(|r| r.map(T::widen)), T::eps().widen())?;
+        Ok(Self(Quaternion::narrowed(q.0)))
     }
 
-    /// [`try_from_matrix`](Self::try_from_matrix) for a matrix read from data of precision
-    /// `data_eps` and computed in `T` (the batch kernels compute float32 data in f64): the
-    /// singularity and orthogonality thresholds follow the data, so a float32 matrix
-    /// orthogonal to its own rounding is read directly, not projected.
-    pub fn try_from_matrix_of(m: &M3<T>, data_eps: T) -> Result<Self> {
+    /// [`try_from_matrix`](Self::try_from_matrix) of a matrix read from data of precision
+    /// `data_eps`, computed in `T` (f64: float32 data are widened first): the singularity
+    /// and orthogonality thresholds follow the data, so a float32 matrix orthogonal to
+    /// its own rounding is read directly, not projected.
+    fn try_from_matrix_in(m: &M3<T>, data_eps: T) -> Result<Self> {
         let data_eps = data_eps.max(T::eps());
         if !m.iter().flatten().all(|v| v.is_finite()) {
             return Err(Error::NonFinite { what: "matrix" });
@@ -204,12 +204,12 @@ impl<T: Real> UnitQuaternion<T> {
         }
         let det_unit = det3(&unit);
         if !(det_unit > T::c(64.0) * data_eps) {
-            return Err(Error::NotProperRotation { det: det.to_f64().unwrap_or(f64::NAN) });
+            return Err(Error::NotARotation { det: det.to_f64().unwrap_or(f64::NAN) });
         }
         let residual = orthogonality_residual(m);
         if residual <= orthogonal_tol(data_eps) {
             if residual <= T::c(2.0) * T::eps() {
-                return Ok(Self::from_matrix_unchecked(m));
+                return Ok(Self::shepperd(m));
             }
             // Near-orthogonal: Shepperd's formulas read the perturbation linearly, which
             // measured 1.6e3 eps against the polar factor for matrices 1e-13 off
@@ -217,7 +217,7 @@ impl<T: Real> UnitQuaternion<T> {
             // *Functions of Matrices*, 2008, §8.3) squares the residual, 1e-13 → 1e-26;
             // float32 data read in f64 (residual ≤ 1e-6) are left 1e-12 off, far below
             // their own rounding.
-            return Ok(Self::from_matrix_unchecked(&newton_schulz(m)));
+            return Ok(Self::shepperd(&newton_schulz(m)));
         }
         // Scale to det 1 first so that tiny or huge matrices do not under/overflow the iteration.
         let s = det_unit.cbrt();
@@ -228,7 +228,7 @@ impl<T: Real> UnitQuaternion<T> {
             }
         }
         let r = polar3(&scaled)?;
-        let q = Self::from_matrix_unchecked(&r);
+        let q = Self::shepperd(&r);
         if !q.0.is_finite() {
             // The Newton iteration over/underflowed: the matrix is too ill-conditioned for
             // this precision (seen in f32 with condition numbers ~1e36). An error, not NaN.

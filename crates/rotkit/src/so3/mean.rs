@@ -4,6 +4,7 @@
 
 use super::UnitQuaternion;
 use crate::linalg::sym_eig;
+use crate::error::WeightError;
 use crate::{Error, Quaternion, Real, Result};
 
 /// The weighted chordal L2 mean of rotations: the unit eigenvector of the largest
@@ -21,22 +22,18 @@ use crate::{Error, Quaternion, Real, Result};
 /// ```
 /// use rotkit::UnitQuaternion;
 /// use rotkit::so3::mean::chordal_mean;
-/// let a = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.2f64);
-/// let b = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.6f64);
+/// let a = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.2f64).unwrap();
+/// let b = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.6f64).unwrap();
 /// let m = chordal_mean(&[a, b], None).unwrap();
-/// assert!((m.angle_to(UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4)) < 1e-12));
+/// assert!((m.angle_to(UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4).unwrap()) < 1e-12));
 /// ```
 pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> Result<UnitQuaternion<T>> {
     if q.is_empty() {
-        return Err(Error::Invalid("Mean of an empty rotation set is undefined.".into()));
+        return Err(Error::TooFew { what: "rotations to average", min: 1, got: 0 });
     }
     if let Some(w) = weights {
         if w.len() != q.len() {
-            return Err(Error::Invalid(format!(
-                "Expected `weights` to have number of values equal to number of rotations, got {} values and {} rotations.",
-                w.len(),
-                q.len()
-            )));
+            return Err(Error::LengthMismatch { what: "weights (one per rotation)", expected: q.len(), got: w.len() });
         }
     }
     let mut k = [[T::zero(); 4]; 4];
@@ -46,10 +43,11 @@ pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> 
             Some(w) => w[i],
             None => T::one(),
         };
-        if !(w >= T::zero()) || !w.is_finite() {
-            return Err(Error::Invalid(format!(
-                "`weights` must be non-negative and finite; weights[{i}] is {w}"
-            )));
+        if !(w >= T::zero()) {
+            return Err(WeightError::Negative { index: i, value: w.to_f64().unwrap_or(f64::NAN) }.into());
+        }
+        if !w.is_finite() {
+            return Err(WeightError::NonFinite { index: i, value: w.to_f64().unwrap_or(f64::NAN) }.into());
         }
         total = total + w;
         let a = u.quaternion().to_wxyz();
@@ -60,7 +58,7 @@ pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> 
         }
     }
     if total == T::zero() {
-        return Err(Error::Invalid("`weights` must not all be zero: the mean of nothing is undefined".into()));
+        return Err(WeightError::AllZero.into());
     }
     for r in 0..4 {
         for c in 0..r {
@@ -71,10 +69,7 @@ pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> 
     // The eigenvalues sum to `total`; a top eigenvalue repeated to a few ulps means
     // every unit vector in a plane is an equally good mean.
     if vals[3] - vals[2] <= T::c(64.0) * T::eps() * total {
-        return Err(Error::Invalid(format!(
-            "the mean rotation is not unique: the two largest eigenvalues of sum w q q^T are equal ({} and {})",
-            vals[3], vals[2]
-        )));
+        return Err(Error::NotUnique { what: "the mean" });
     }
     let v = Quaternion::from_wxyz([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
     UnitQuaternion::try_new(v)
@@ -117,8 +112,8 @@ mod tests {
     #[test]
     fn mean_ignores_quaternion_signs_in_both_widths() {
         fn run<T: Real>(tol: f64) {
-            let a = UnitQuaternion::from_axis_angle([T::zero(), T::one(), T::zero()], T::c(0.4));
-            let b = UnitQuaternion::from_axis_angle([T::one(), T::zero(), T::zero()], T::c(-0.2));
+            let a = UnitQuaternion::from_axis_angle([T::zero(), T::one(), T::zero()], T::c(0.4)).unwrap();
+            let b = UnitQuaternion::from_axis_angle([T::one(), T::zero(), T::zero()], T::c(-0.2)).unwrap();
             let m1 = chordal_mean(&[a, b], Some(&[T::one(), T::c(2.0)])).unwrap();
             let nb = UnitQuaternion::new_unchecked(-b.quaternion());
             let m2 = chordal_mean(&[a, nb], Some(&[T::one(), T::c(2.0)])).unwrap();
@@ -131,7 +126,7 @@ mod tests {
     #[test]
     fn mean_rejects_what_has_no_mean() {
         let id = UnitQuaternion::<f64>::identity();
-        let half = UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], core::f64::consts::PI);
+        let half = UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], core::f64::consts::PI).unwrap();
         assert!(chordal_mean::<f64>(&[], None).is_err());
         assert!(chordal_mean(&[id], Some(&[-1.0])).is_err());
         assert!(chordal_mean(&[id], Some(&[0.0])).is_err());

@@ -6,33 +6,30 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
 
 use super::{cross, dot3, UnitQuaternion};
+use crate::error::TimesError;
 use crate::{Error, Real, Result};
+use alloc::vec;
+use alloc::vec::Vec;
+#[cfg(not(feature = "std"))]
+#[allow(unused_imports)]
+use num_traits::Float as _;
 
 type V<T> = [T; 3];
 
 /// Checks keyframe times: as many as rotations, at least 2, finite, strictly increasing.
 pub fn check_times<T: Real>(times: &[T], n_rotations: usize) -> Result<()> {
     if times.len() != n_rotations {
-        return Err(Error::Invalid(format!(
-            "Expected number of rotations to be equal to number of timestamps given, got {n_rotations} rotations and {} timestamps.",
-            times.len()
-        )));
+        return Err(Error::LengthMismatch { what: "times (one per rotation)", expected: n_rotations, got: times.len() });
     }
     if n_rotations < 2 {
-        return Err(Error::Invalid(format!(
-            "`rotations` must be a sequence of at least 2 rotations; got {n_rotations}"
-        )));
+        return Err(Error::TooFew { what: "keyframe rotations", min: 2, got: n_rotations });
     }
     if let Some(i) = times.iter().position(|t| !t.is_finite()) {
-        return Err(Error::Invalid(format!("Values in `times` must be finite; times[{i}] is {}", times[i])));
+        return Err(TimesError::NonFinite { index: i, value: times[i].to_f64().unwrap_or(f64::NAN) }.into());
     }
     if let Some(i) = (1..times.len()).find(|&i| !(times[i] > times[i - 1])) {
-        return Err(Error::Invalid(format!(
-            "Values in `times` must be in strictly increasing order; times[{i}] = {} follows times[{}] = {}",
-            times[i],
-            i - 1,
-            times[i - 1]
-        )));
+        let f = |t: T| t.to_f64().unwrap_or(f64::NAN);
+        return Err(TimesError::NotIncreasing { index: i, value: f(times[i]), previous: f(times[i - 1]) }.into());
     }
     Ok(())
 }
@@ -43,9 +40,8 @@ pub fn check_times<T: Real>(times: &[T], n_rotations: usize) -> Result<()> {
 pub fn segment_closed<T: Real>(times: &[T], t: T) -> Result<(usize, T)> {
     let (first, last) = (times[0], times[times.len() - 1]);
     if !(t >= first && t <= last) {
-        return Err(Error::Invalid(format!(
-            "Interpolation times must be within the range [{first}, {last}], both inclusive; got {t}"
-        )));
+        let f = |t: T| t.to_f64().unwrap_or(f64::NAN);
+        return Err(Error::OutOfRange { t: f(t), first: f(first), last: f(last) });
     }
     // First index with times[k] >= t, minus one.
     let k = times.partition_point(|&x| x < t);
@@ -58,26 +54,19 @@ pub fn segment_closed<T: Real>(times: &[T], t: T) -> Result<(usize, T)> {
 #[inline]
 fn segment_open<T: Real>(times: &[T], t: T) -> Result<(usize, T)> {
     if !t.is_finite() {
-        return Err(Error::Invalid(format!("`times` must be finite; got {t}")));
+        return Err(Error::NonFinite { what: "time" });
     }
     let k = times.partition_point(|&x| x <= t);
     let i = k.saturating_sub(1).min(times.len() - 2);
     Ok((i, t - times[i]))
 }
 
-/// `p⁻¹ q`, the rotation from `p` to `q`, as the Hamilton product `p* q` written in
-/// scalar–vector form: `(p_w q_w + p_v·q_v, p_w q_v − q_w p_v − p_v × q_v)`. In this form
-/// equal keyframes give exactly the identity (`p_w q_v − q_w p_v` and `p_v × p_v` cancel
-/// term by term), so a spline through constant keyframes has exactly zero rates. It
-/// is not renormalized: it feeds `to_rotvec`, which does not depend on the norm.
+/// `p⁻¹ q`, the rotation from `p` to `q`: the compensated product, which gives exactly
+/// the identity for equal keyframes (so a spline through constant keyframes has exactly
+/// zero rates; test `constant_keyframes_have_zero_rates`).
 #[inline]
 fn between<T: Real>(p: UnitQuaternion<T>, q: UnitQuaternion<T>) -> UnitQuaternion<T> {
-    let (p, q) = (p.quaternion(), q.quaternion());
-    let (pv, qv) = ([p.x, p.y, p.z], [q.x, q.y, q.z]);
-    let c = cross(pv, qv);
-    let w = p.w * q.w + dot3(pv, qv);
-    let v: V<T> = core::array::from_fn(|i| (p.w * qv[i] - q.w * pv[i]) - c[i]);
-    UnitQuaternion::new_unchecked(crate::Quaternion::new(w, v[0], v[1], v[2]))
+    p.inverse() * q
 }
 
 /// `a · b` without renormalizing: a keyframe times a rotation built from a rotation
@@ -97,7 +86,7 @@ pub fn segment_rotvecs<T: Real>(q: &[UnitQuaternion<T>]) -> Vec<V<T>> {
 pub fn slerp_at<T: Real>(times: &[T], q: &[UnitQuaternion<T>], rotvecs: &[V<T>], t: T) -> Result<UnitQuaternion<T>> {
     let (i, a) = segment_closed(times, t)?;
     let r = rotvecs[i];
-    Ok(then(q[i], UnitQuaternion::from_rotvec([r[0] * a, r[1] * a, r[2] * a])))
+    Ok(then(q[i], UnitQuaternion::exp_rotvec([r[0] * a, r[1] * a, r[2] * a])))
 }
 
 // ------------------------------------------------------------------------- squad
@@ -114,7 +103,7 @@ pub fn squad_controls<T: Real>(q: &[UnitQuaternion<T>]) -> Vec<UnitQuaternion<T>
             }
             let (p, m) = (between(q[i], q[i + 1]).to_rotvec(), between(q[i], q[i - 1]).to_rotvec());
             let c = T::c(-0.25);
-            q[i] * UnitQuaternion::from_rotvec([c * (p[0] + m[0]), c * (p[1] + m[1]), c * (p[2] + m[2])])
+            q[i] * UnitQuaternion::exp_rotvec([c * (p[0] + m[0]), c * (p[1] + m[1]), c * (p[2] + m[2])])
         })
         .collect()
 }
@@ -339,7 +328,7 @@ fn piece<T: Real>(c: &[V<T>; 3], s: T) -> (V<T>, V<T>, V<T>) {
 /// The spline's rotation at `t` (extrapolated outside `[t₀, t_{N−1}]` from the end pieces).
 pub fn cubic_rotation<T: Real>(times: &[T], q: &[UnitQuaternion<T>], c: &[[V<T>; 3]], t: T) -> Result<UnitQuaternion<T>> {
     let (i, s) = segment_open(times, t)?;
-    Ok(then(q[i], UnitQuaternion::from_rotvec(piece(&c[i], s).0)))
+    Ok(then(q[i], UnitQuaternion::exp_rotvec(piece(&c[i], s).0)))
 }
 
 /// The spline's angular rate `ω = A(ρ)⁻¹ ρ̇` at `t`, in the frame of `qᵢ`'s image (rad per unit time).

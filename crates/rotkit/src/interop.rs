@@ -1,0 +1,248 @@
+//! Conversions to and from the types of other crates, each behind a feature of the
+//! same name (off by default):
+//!
+//! | feature    | rotkit                 | other                              | direction              |
+//! |------------|------------------------|------------------------------------|------------------------|
+//! | `mint`     | `Quaternion<T>`        | `mint::Quaternion<T>`              | `From` both ways       |
+//! | `mint`     | `UnitQuaternion<T>`    | `mint::Quaternion<T>`              | `From` out, `TryFrom` in |
+//! | `nalgebra` | `Quaternion<T>`        | `nalgebra::Quaternion<T>`          | `From` both ways       |
+//! | `nalgebra` | `UnitQuaternion<T>`    | `nalgebra::UnitQuaternion<T>`      | `From` both ways       |
+//! | `nalgebra` | `UnitComplex<T>`       | `nalgebra::UnitComplex<T>`         | `From` both ways       |
+//! | `glam`     | `Quaternion<f64/f32>`  | `glam::DQuat` / `glam::Quat`       | `From` both ways       |
+//! | `glam`     | `UnitQuaternion<f64/f32>` | `glam::DQuat` / `glam::Quat`    | `From` out, `TryFrom` in |
+//!
+//! A `TryFrom` stands where the other type does not promise a unit norm: it normalizes,
+//! and fails ([`Error`](crate::Error)) for a zero or non-finite quaternion, so the unit
+//! types' invariant holds. Every conversion keeps the components' meaning (`w` is the
+//! scalar part everywhere; `mint` and `glam` store `x, y, z, w`, nalgebra `i, j, k, w`).
+//!
+//! The `serde` feature derives `Serialize`/`Deserialize` for [`Quaternion`](crate::Quaternion)
+//! (as `{w, x, y, z}`), the unit types (as their components, normalized and checked when
+//! read) and [`EulerSeq`](crate::EulerSeq) (as its string); `approx` implements
+//! `AbsDiffEq`, `RelativeEq` and `UlpsEq` for the value types, component-wise.
+
+#[cfg(feature = "mint")]
+mod mint_impl {
+    use crate::{Error, Quaternion, Real, UnitQuaternion};
+
+    impl<T: Real> From<mint::Quaternion<T>> for Quaternion<T> {
+        fn from(q: mint::Quaternion<T>) -> Self {
+            Quaternion::new(q.s, q.v.x, q.v.y, q.v.z)
+        }
+    }
+    impl<T: Real> From<Quaternion<T>> for mint::Quaternion<T> {
+        fn from(q: Quaternion<T>) -> Self {
+            mint::Quaternion { v: mint::Vector3 { x: q.x, y: q.y, z: q.z }, s: q.w }
+        }
+    }
+    impl<T: Real> From<UnitQuaternion<T>> for mint::Quaternion<T> {
+        fn from(q: UnitQuaternion<T>) -> Self {
+            q.quaternion().into()
+        }
+    }
+    impl<T: Real> TryFrom<mint::Quaternion<T>> for UnitQuaternion<T> {
+        type Error = Error;
+        /// Normalizes; fails for a zero or non-finite quaternion.
+        fn try_from(q: mint::Quaternion<T>) -> Result<Self, Error> {
+            UnitQuaternion::try_new(q.into())
+        }
+    }
+}
+
+#[cfg(feature = "nalgebra")]
+mod nalgebra_impl {
+    use crate::{Quaternion, Real, UnitComplex, UnitQuaternion};
+    use nalgebra::RealField;
+
+    impl<T: Real + RealField> From<nalgebra::Quaternion<T>> for Quaternion<T> {
+        fn from(q: nalgebra::Quaternion<T>) -> Self {
+            Quaternion::new(q.w, q.i, q.j, q.k)
+        }
+    }
+    impl<T: Real + RealField> From<Quaternion<T>> for nalgebra::Quaternion<T> {
+        fn from(q: Quaternion<T>) -> Self {
+            nalgebra::Quaternion::new(q.w, q.x, q.y, q.z)
+        }
+    }
+    impl<T: Real + RealField> From<nalgebra::UnitQuaternion<T>> for UnitQuaternion<T> {
+        /// nalgebra's unit quaternions are unit: taken as they are.
+        fn from(q: nalgebra::UnitQuaternion<T>) -> Self {
+            UnitQuaternion::new_unchecked(q.into_inner().into())
+        }
+    }
+    impl<T: Real + RealField> From<UnitQuaternion<T>> for nalgebra::UnitQuaternion<T> {
+        fn from(q: UnitQuaternion<T>) -> Self {
+            nalgebra::UnitQuaternion::new_unchecked(q.quaternion().into())
+        }
+    }
+    impl<T: Real + RealField> From<nalgebra::UnitComplex<T>> for UnitComplex<T> {
+        fn from(z: nalgebra::UnitComplex<T>) -> Self {
+            UnitComplex::new_unchecked(num_complex::Complex::new(z.re, z.im))
+        }
+    }
+    impl<T: Real + RealField> From<UnitComplex<T>> for nalgebra::UnitComplex<T> {
+        fn from(z: UnitComplex<T>) -> Self {
+            let c = z.complex();
+            nalgebra::UnitComplex::new_unchecked(nalgebra::Complex::new(c.re, c.im))
+        }
+    }
+}
+
+#[cfg(feature = "glam")]
+mod glam_impl {
+    use crate::{Error, Quaternion, UnitQuaternion};
+
+    macro_rules! glam_quat {
+        ($t:ty, $g:ty) => {
+            impl From<$g> for Quaternion<$t> {
+                fn from(q: $g) -> Self {
+                    Quaternion::new(q.w, q.x, q.y, q.z)
+                }
+            }
+            impl From<Quaternion<$t>> for $g {
+                fn from(q: Quaternion<$t>) -> Self {
+                    <$g>::from_xyzw(q.x, q.y, q.z, q.w)
+                }
+            }
+            impl From<UnitQuaternion<$t>> for $g {
+                fn from(q: UnitQuaternion<$t>) -> Self {
+                    q.quaternion().into()
+                }
+            }
+            impl TryFrom<$g> for UnitQuaternion<$t> {
+                type Error = Error;
+                /// Normalizes (glam's quaternions are unit only by convention); fails for a
+                /// zero or non-finite quaternion.
+                fn try_from(q: $g) -> Result<Self, Error> {
+                    UnitQuaternion::try_new(q.into())
+                }
+            }
+        };
+    }
+    glam_quat!(f64, glam::DQuat);
+    glam_quat!(f32, glam::Quat);
+}
+
+#[cfg(feature = "serde")]
+mod serde_impl {
+    use crate::{EulerSeq, Quaternion, Real, UnitComplex, UnitQuaternion};
+    use serde::de::Error as _;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    impl<T: Real + Serialize> Serialize for Quaternion<T> {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            #[derive(Serialize)]
+            struct Wxyz<T> {
+                w: T,
+                x: T,
+                y: T,
+                z: T,
+            }
+            Wxyz { w: self.w, x: self.x, y: self.y, z: self.z }.serialize(s)
+        }
+    }
+    impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Quaternion<T> {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            #[derive(Deserialize)]
+            struct Wxyz<T> {
+                w: T,
+                x: T,
+                y: T,
+                z: T,
+            }
+            let q = Wxyz::deserialize(d)?;
+            Ok(Quaternion::new(q.w, q.x, q.y, q.z))
+        }
+    }
+    impl<T: Real + Serialize> Serialize for UnitQuaternion<T> {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            self.quaternion().serialize(s)
+        }
+    }
+    impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<T> {
+        /// Normalized when read; a zero or non-finite quaternion is an error.
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            UnitQuaternion::try_new(Quaternion::deserialize(d)?).map_err(D::Error::custom)
+        }
+    }
+    impl<T: Real + Serialize> Serialize for UnitComplex<T> {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            self.complex().serialize(s)
+        }
+    }
+    impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for UnitComplex<T> {
+        /// Normalized when read; zero or non-finite is an error.
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            UnitComplex::try_from_complex(num_complex::Complex::deserialize(d)?).map_err(D::Error::custom)
+        }
+    }
+    impl Serialize for EulerSeq {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let mut buf = [0u8; 3];
+            let n = self.len();
+            for (b, &a) in buf.iter_mut().zip(self.axes()) {
+                let c = [b'x', b'y', b'z'][a];
+                *b = if self.is_intrinsic() { c.to_ascii_uppercase() } else { c };
+            }
+            s.serialize_str(core::str::from_utf8(&buf[..n]).map_err(serde::ser::Error::custom)?)
+        }
+    }
+    impl<'de> Deserialize<'de> for EulerSeq {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct V;
+            impl serde::de::Visitor<'_> for V {
+                type Value = EulerSeq;
+                fn expecting(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                    f.write_str("an Euler sequence such as \"ZYX\" or \"xyz\"")
+                }
+                fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<EulerSeq, E> {
+                    EulerSeq::parse(s).map_err(E::custom)
+                }
+            }
+            d.deserialize_str(V)
+        }
+    }
+}
+
+#[cfg(feature = "approx")]
+mod approx_impl {
+    use crate::{Quaternion, Real, UnitComplex, UnitQuaternion};
+    use approx::{AbsDiffEq, RelativeEq, UlpsEq};
+
+    /// Component-wise comparisons of a type through its components.
+    macro_rules! approx_via {
+        ($ty:ident, $parts:expr) => {
+            impl<T: Real + AbsDiffEq<Epsilon = T>> AbsDiffEq for $ty<T> {
+                type Epsilon = T;
+                fn default_epsilon() -> T {
+                    T::default_epsilon()
+                }
+                fn abs_diff_eq(&self, o: &Self, eps: T) -> bool {
+                    let (a, b) = ($parts(self), $parts(o));
+                    a.iter().zip(&b).all(|(a, b)| a.abs_diff_eq(b, eps))
+                }
+            }
+            impl<T: Real + RelativeEq<Epsilon = T>> RelativeEq for $ty<T> {
+                fn default_max_relative() -> T {
+                    T::default_max_relative()
+                }
+                fn relative_eq(&self, o: &Self, eps: T, rel: T) -> bool {
+                    let (a, b) = ($parts(self), $parts(o));
+                    a.iter().zip(&b).all(|(a, b)| a.relative_eq(b, eps, rel))
+                }
+            }
+            impl<T: Real + UlpsEq<Epsilon = T>> UlpsEq for $ty<T> {
+                fn default_max_ulps() -> u32 {
+                    T::default_max_ulps()
+                }
+                fn ulps_eq(&self, o: &Self, eps: T, ulps: u32) -> bool {
+                    let (a, b) = ($parts(self), $parts(o));
+                    a.iter().zip(&b).all(|(a, b)| a.ulps_eq(b, eps, ulps))
+                }
+            }
+        };
+    }
+    approx_via!(Quaternion, |q: &Quaternion<T>| q.to_wxyz());
+    approx_via!(UnitQuaternion, |q: &UnitQuaternion<T>| q.to_wxyz());
+    approx_via!(UnitComplex, |z: &UnitComplex<T>| [z.complex().re, z.complex().im]);
+}
