@@ -370,9 +370,7 @@ pub fn check_davenport<T: F>(data: &[u8]) {
     let col = |j: usize| [m[0][j], m[1][j], m[2][j]];
     let (c, s) = (lam.cos(), lam.sin());
     let n3 = [c * m[0][0] + s * m[0][2], c * m[1][0] + s * m[1][2], c * m[2][0] + s * m[2][2]];
-    let Ok(axes) = davenport_axes(&[col(0), col(1), n3]) else {
-        panic!("a rotation frame {frame:?} was rejected as Davenport axes")
-    };
+    let Ok(axes) = davenport_axes(&[col(0), col(1), n3]) else { panic!("a rotation frame {frame:?} was rejected as Davenport axes") };
     let (ang, _) = rotation_to_davenport(u, &axes, intrinsic);
     assert!(finite(&ang), "davenport angles of {u:?}: {ang:?}");
     // Only rotations reachable with these axes come back: λ = 0 or π is a 2-axis set.
@@ -425,7 +423,11 @@ pub fn check_batch<T: F>(data: &[u8]) {
         let want = UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).expect("checked above").to_xyzw();
         for k in 0..4 {
             let d = (nz[i][k].f() - want[k].f()).abs();
-            assert!(d <= T::eps().f() * want[k].f().abs().max(T::min_positive_value().f()), "normalized row {i}: {:?} against {want:?}", nz[i]);
+            assert!(
+                d <= T::eps().f() * want[k].f().abs().max(T::min_positive_value().f()),
+                "normalized row {i}: {:?} against {want:?}",
+                nz[i]
+            );
         }
     }
     assert_eq!(differs, nz != q, "the flag of from_quat_and_normalized");
@@ -446,7 +448,8 @@ pub fn check_batch<T: F>(data: &[u8]) {
         for inverse in [false, true] {
             let mut o3 = vec![[T::zero(); 3]; n];
             let res = so3::apply(&q, &vs, inverse, &mut o3);
-            let want: Vec<[T; 3]> = (0..n).map(|i| if inverse { unit(&q[i]).inverse_rotate(vs[i]) } else { unit(&q[i]).rotate(vs[i]) }).collect();
+            let want: Vec<[T; 3]> =
+                (0..n).map(|i| if inverse { unit(&q[i]).inverse_rotate(vs[i]) } else { unit(&q[i]).rotate(vs[i]) }).collect();
             let first_bad = want.iter().position(|w| !finite(w));
             match (res, first_bad) {
                 (Ok(()), None) => assert_eq!(bits(o3.as_flattened()), bits(want.as_flattened()), "apply (inverse {inverse}) of {vs:?}"),

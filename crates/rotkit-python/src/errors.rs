@@ -21,9 +21,9 @@ pub fn message(e: &Error) -> String {
         Error::NonFinite { what: "angle" } => "angle triple has a non-finite component (NaN or inf); expected finite values".into(),
         Error::NonFinite { what: "time" } => "`times` must be finite".into(),
         Error::NonFinite { what } => format!("{what} has a non-finite component (NaN or inf); expected finite values"),
-        Error::NotARotation { det } => format!(
-            "matrix is not a rotation: determinant {det:.6e} is not positive beyond rounding (a reflection or a singular matrix)"
-        ),
+        Error::NotARotation { det } => {
+            format!("matrix is not a rotation: determinant {det:.6e} is not positive beyond rounding (a reflection or a singular matrix)")
+        }
         Error::NotOrthogonal { residual, tol } => format!("matrix is not orthogonal: |M^T M - I| = {residual:.3e} exceeds {tol:.1e}"),
         Error::AxesNotOrthogonal { .. } => "Consecutive axes must be orthogonal.".into(),
         Error::Overflow { what: "the turned vector" } => {
@@ -37,9 +37,9 @@ pub fn message(e: &Error) -> String {
         Error::LengthMismatch { what: "weights (one per vector pair)", expected, got } => format!(
             "Expected `weights` to have number of values equal to number of input vectors, got {got} values and {expected} vectors."
         ),
-        Error::LengthMismatch { what: "weights (one per rotation)", expected, got } => format!(
-            "Expected `weights` to have number of values equal to number of rotations, got {got} values and {expected} rotations."
-        ),
+        Error::LengthMismatch { what: "weights (one per rotation)", expected, got } => {
+            format!("Expected `weights` to have number of values equal to number of rotations, got {got} values and {expected} rotations.")
+        }
         Error::LengthMismatch { what: "times (one per rotation)", expected, got } => format!(
             "Expected number of rotations to be equal to number of timestamps given, got {expected} rotations and {got} timestamps."
         ),
@@ -49,12 +49,14 @@ pub fn message(e: &Error) -> String {
         Error::LengthMismatch { what, expected, got } => format!("expected {expected} {what}, got {got}"),
         Error::TooFew { what: "vector pairs", got, .. } => format!("Expected at least one vector pair in `a` and `b`, got {got}"),
         Error::TooFew { what: "rotations to average", .. } => "Mean of an empty rotation set is undefined.".into(),
-        Error::TooFew { what: "keyframe rotations", got, .. } => format!("`rotations` must be a sequence of at least 2 rotations; got {got}"),
+        Error::TooFew { what: "keyframe rotations", got, .. } => {
+            format!("`rotations` must be a sequence of at least 2 rotations; got {got}")
+        }
         Error::TooFew { what, min, got } => format!("expected at least {min} {what}, got {got}"),
         Error::BadWeights(w) => match w {
-            WeightError::Negative { index, value } => format!(
-                "`weights` may not contain negative values (or NaN): weights must be non-negative; weights[{index}] is {value}"
-            ),
+            WeightError::Negative { index, value } => {
+                format!("`weights` may not contain negative values (or NaN): weights must be non-negative; weights[{index}] is {value}")
+            }
             WeightError::NonFinite { index, value } => format!("`weights` must be non-negative and finite; weights[{index}] is {value}"),
             WeightError::TwoInfinite => "Only one infinite weight is allowed".into(),
             WeightError::AllZero => "`weights` must not all be zero: the mean of nothing is undefined".into(),

@@ -44,9 +44,7 @@ fn _register_fast(
 }
 
 fn registry(py: Python<'_>) -> PyResult<&Registry> {
-    REGISTRY
-        .get(py)
-        .ok_or_else(|| pyo3::exceptions::PyRuntimeError::new_err("rotkit.rotation has not registered its constructors"))
+    REGISTRY.get(py).ok_or_else(|| pyo3::exceptions::PyRuntimeError::new_err("rotkit.rotation has not registered its constructors"))
 }
 
 /// The shape of `a` when it is exactly a `numpy.ndarray` (no subclass) of native

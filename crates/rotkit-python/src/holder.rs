@@ -232,7 +232,13 @@ unsafe extern "C" fn dealloc(obj: *mut ffi::PyObject) {
 
 /// Makes the base class `name` whose attribute `attr` is the value, with `_quat_out`
 /// when `with_out` (the rotation base).
-fn make_type(py: Python<'_>, name: &'static std::ffi::CStr, attr: &'static std::ffi::CStr, doc: &'static std::ffi::CStr, with_out: bool) -> PyResult<Py<PyType>> {
+fn make_type(
+    py: Python<'_>,
+    name: &'static std::ffi::CStr,
+    attr: &'static std::ffi::CStr,
+    doc: &'static std::ffi::CStr,
+    with_out: bool,
+) -> PyResult<Py<PyType>> {
     let end = ffi::PyGetSetDef { name: std::ptr::null(), get: None, set: None, doc: std::ptr::null(), closure: std::ptr::null_mut() };
     let out = ffi::PyGetSetDef {
         name: c"_quat_out".as_ptr(),
@@ -283,7 +289,10 @@ fn base_of(py: Python<'_>, cls: &Bound<'_, PyType>) -> Option<*mut ffi::PyTypeOb
 /// `object.__new__(cls)`: `PyType_GenericAlloc` zeroes the fields and tracks it.
 fn alloc<'py>(cls: &Bound<'py, PyType>) -> PyResult<Bound<'py, PyAny>> {
     if base_of(cls.py(), cls).is_none() {
-        return Err(pyo3::exceptions::PyTypeError::new_err(format!("cls must be a subclass of rotkit's storage classes, got {}", cls.name()?)));
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "cls must be a subclass of rotkit's storage classes, got {}",
+            cls.name()?
+        )));
     }
     // SAFETY: `cls` is a live type object; a null return carries the Python error.
     unsafe { Bound::from_owned_ptr_or_err(cls.py(), ffi::PyType_GenericAlloc(cls.as_type_ptr(), 0)) }

@@ -135,9 +135,22 @@ fn so3_slerp_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py
 
 /// Piecewise slerp of checked keyframes at `(m, 1)` query times.
 #[pyfunction]
-fn so3_slerp_eval<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, rotvecs: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
-    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, rv: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
-        let (ta, qa, ra, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("rotvecs", rv, 3)?, column::<T>("times", t)?);
+fn so3_slerp_eval<'py>(
+    py: Python<'py>,
+    times: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    rotvecs: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+) -> Out<'py> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        rv: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+    ) -> Out<'py> {
+        let (ta, qa, ra, sa) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("rotvecs", rv, 3)?, column::<T>("times", t)?);
         let (kt, x, r, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 3>(&ra), rows::<T, 1>(&sa).as_flattened());
         check_keys(kt.len(), x.len(), r.len() + 1)?;
         let out = output::<T>(py, s.len(), 4);
@@ -175,9 +188,22 @@ fn so3_squad_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py
 
 /// Squad through checked keyframes at `(m, 1)` query times.
 #[pyfunction]
-fn so3_squad_eval<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, s: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
-    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, s: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> Out<'py> {
-        let (ta, qa, ca, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("controls", s, 4)?, column::<T>("times", t)?);
+fn so3_squad_eval<'py>(
+    py: Python<'py>,
+    times: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    s: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+) -> Out<'py> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        s: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+    ) -> Out<'py> {
+        let (ta, qa, ca, sa) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("controls", s, 4)?, column::<T>("times", t)?);
         let (kt, x, c, u) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 4>(&ca), rows::<T, 1>(&sa).as_flattened());
         check_keys(kt.len(), x.len(), c.len())?;
         let out = output::<T>(py, u.len(), 4);
@@ -219,8 +245,16 @@ fn so3_spline_eval<'py>(
     t: &Bound<'py, PyAny>,
     order: u8,
 ) -> Out<'py> {
-    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>, c: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, order: u8) -> Out<'py> {
-        let (ta, qa, ca, sa) = (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("coeffs", c, 9)?, column::<T>("times", t)?);
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        c: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+        order: u8,
+    ) -> Out<'py> {
+        let (ta, qa, ca, sa) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("coeffs", c, 9)?, column::<T>("times", t)?);
         let (kt, x, cs, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 9>(&ca), rows::<T, 1>(&sa).as_flattened());
         check_keys(kt.len(), x.len(), cs.len() + 1)?;
         if order == 0 {
@@ -266,8 +300,18 @@ fn so2_mean<'py>(py: Python<'py>, z: &Bound<'py, PyAny>, weights: Option<&Bound<
 /// Least-squares 2D alignment of `(n, 2)` vectors `b` onto `a`: `((1, 2) rotation, rssd)`.
 #[pyfunction]
 #[pyo3(signature = (a, b, weights))]
-fn so2_align_vectors<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>) -> PyResult<(Bound<'py, PyAny>, f64)> {
-    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>) -> PyResult<(Bound<'py, PyAny>, f64)> {
+fn so2_align_vectors<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    weights: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyAny>, f64)> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+        w: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<(Bound<'py, PyAny>, f64)> {
         let (aa, ba) = (input::<T>("a", a, 2)?, input::<T>("b", b, 2)?);
         let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
         let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());

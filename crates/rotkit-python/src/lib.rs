@@ -11,12 +11,12 @@
 mod errors;
 mod fast;
 mod holder;
+mod interp;
 mod marshal;
 mod methods;
 mod quat;
 mod so2;
 mod so3;
-mod interp;
 
 use pyo3::prelude::*;
 
@@ -25,16 +25,11 @@ use pyo3::prelude::*;
 fn set_num_threads(n: &Bound<'_, PyAny>) -> PyResult<()> {
     use pyo3::types::{PyBool, PyInt};
     if n.is_instance_of::<PyBool>() || !n.is_instance_of::<PyInt>() {
-        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
-            "n must be an int, got {}",
-            n.get_type().name()?
-        )));
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!("n must be an int, got {}", n.get_type().name()?)));
     }
     let v: i64 = n.extract().unwrap_or(i64::MAX);
     if v <= 0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "n must be a positive number of threads; got {v}"
-        )));
+        return Err(pyo3::exceptions::PyValueError::new_err(format!("n must be a positive number of threads; got {v}")));
     }
     rotkit::batch::set_num_threads(usize::try_from(v).unwrap_or(usize::MAX)).map_err(|e| errors::value_error("n", None, e))
 }
@@ -58,7 +53,8 @@ fn simd_backend() -> &'static str {
 fn _set_simd_backend(name: &str) -> PyResult<()> {
     use rotkit::batch::dispatch::{set_backend, Backend};
     let b = [Backend::Portable, Backend::Avx2Fma, Backend::Neon].into_iter().find(|b| b.name() == name);
-    let b = b.ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("name must be 'portable', 'avx2+fma' or 'neon'; got {name:?}")))?;
+    let b =
+        b.ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("name must be 'portable', 'avx2+fma' or 'neon'; got {name:?}")))?;
     set_backend(b).map_err(|e| errors::value_error("name", None, e))
 }
 

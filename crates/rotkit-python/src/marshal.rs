@@ -2,8 +2,7 @@
 
 use crate::errors::bad_array;
 use numpy::{
-    Element, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray2, PyReadonlyArrayDyn, PyReadwriteArray2,
-    PyUntypedArrayMethods,
+    Element, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray2, PyReadonlyArrayDyn, PyReadwriteArray2, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 
@@ -12,9 +11,8 @@ pub const DETACH_MIN: usize = 1024;
 
 /// A read-only `(n, K)` C-contiguous input.
 pub fn input<'py, T: Element>(arg: &str, a: &Bound<'py, PyAny>, k: usize) -> PyResult<PyReadonlyArray2<'py, T>> {
-    let arr = a
-        .cast::<PyArray2<T>>()
-        .map_err(|_| bad_array(arg, &format!("a 2-D array of {} with {k} columns", std::any::type_name::<T>())))?;
+    let arr =
+        a.cast::<PyArray2<T>>().map_err(|_| bad_array(arg, &format!("a 2-D array of {} with {k} columns", std::any::type_name::<T>())))?;
     let ro = arr.try_readonly().map_err(|_| bad_array(arg, "an array not being written elsewhere"))?;
     if ro.shape()[1] != k || !ro.is_c_contiguous() {
         return Err(bad_array(arg, &format!("a C-contiguous (n, {k}) array, got shape {:?}", ro.shape())));
@@ -57,12 +55,8 @@ fn fresh_rows_dyn<'a, T: Element, const K: usize>(out: &'a Bound<'_, PyArrayDyn<
 
 /// A caller-provided `(n, K)` output (`out=`), checked for shape and contiguity.
 pub fn output_given<'py, T: Element>(arg: &str, a: &Bound<'py, PyAny>, n: usize, k: usize) -> PyResult<PyReadwriteArray2<'py, T>> {
-    let arr = a
-        .cast::<PyArray2<T>>()
-        .map_err(|_| bad_array(arg, &format!("a writeable 2-D array of {}", std::any::type_name::<T>())))?;
-    let rw = arr
-        .try_readwrite()
-        .map_err(|_| bad_array(arg, "a writeable array that does not overlap the inputs"))?;
+    let arr = a.cast::<PyArray2<T>>().map_err(|_| bad_array(arg, &format!("a writeable 2-D array of {}", std::any::type_name::<T>())))?;
+    let rw = arr.try_readwrite().map_err(|_| bad_array(arg, "a writeable array that does not overlap the inputs"))?;
     if rw.shape() != [n, k] || !rw.is_c_contiguous() {
         return Err(bad_array(arg, &format!("a C-contiguous ({n}, {k}) array, got shape {:?}", rw.shape())));
     }
@@ -192,9 +186,9 @@ pub struct In<'py, T: Element> {
 
 impl<'py, T: Element> In<'py, T> {
     pub fn new(arg: &str, a: &Bound<'py, PyAny>, k: usize) -> PyResult<Self> {
-        let arr = a.cast::<PyArrayDyn<T>>().map_err(|_| {
-            bad_array(arg, &format!("an array of {} with shape (..., {k})", std::any::type_name::<T>()))
-        })?;
+        let arr = a
+            .cast::<PyArrayDyn<T>>()
+            .map_err(|_| bad_array(arg, &format!("an array of {} with shape (..., {k})", std::any::type_name::<T>())))?;
         let shape = arr.shape();
         if shape.last() != Some(&k) {
             return Err(bad_array(arg, &format!("an array of shape (..., {k}), got shape {shape:?}")));

@@ -166,7 +166,11 @@ fn one<T: Float, const I: usize, const O: usize>(k: impl FnOnce(&[[T; I]], &mut 
 }
 
 /// A two-operand batch kernel run on one row each.
-fn one2<T: Float, const A: usize, const B: usize, const O: usize>(k: impl FnOnce(&[[T; A]], &[[T; B]], &mut [[T; O]]), a: [T; A], b: [T; B]) -> [T; O] {
+fn one2<T: Float, const A: usize, const B: usize, const O: usize>(
+    k: impl FnOnce(&[[T; A]], &[[T; B]], &mut [[T; O]]),
+    a: [T; A],
+    b: [T; B],
+) -> [T; O] {
     one(|a, o| k(a, &[b], o), a)
 }
 
@@ -321,12 +325,18 @@ fn _install_method(
         }
     }
     let doc: Option<String> = fallback.bind(py).getattr("__doc__")?.extract()?;
-    let c = |s: String| std::ffi::CString::new(s).map_err(|_| pyo3::exceptions::PyValueError::new_err("name, signature and doc: no NUL bytes"));
+    let c =
+        |s: String| std::ffi::CString::new(s).map_err(|_| pyo3::exceptions::PyValueError::new_err("name, signature and doc: no NUL bytes"));
     // The doc starts with the name and the signature: `__text_signature__`.
     let (cname, cdoc) = (c(name.to_string())?, c(format!("{name}{signature}\n--\n\n{}", doc.unwrap_or_default()))?);
     // The definition must outlive the descriptor, which the class keeps for the life of
     // the process: leaked once per method.
-    let def = Box::leak(Box::new(ffi::PyMethodDef { ml_name: cname.into_raw(), ml_meth: ffi::PyMethodDefPointer { PyCFunctionFastWithKeywords: meth }, ml_flags: ffi::METH_FASTCALL | ffi::METH_KEYWORDS, ml_doc: cdoc.into_raw() }));
+    let def = Box::leak(Box::new(ffi::PyMethodDef {
+        ml_name: cname.into_raw(),
+        ml_meth: ffi::PyMethodDefPointer { PyCFunctionFastWithKeywords: meth },
+        ml_flags: ffi::METH_FASTCALL | ffi::METH_KEYWORDS,
+        ml_doc: cdoc.into_raw(),
+    }));
     // SAFETY: `cls` is a live type and `def` a valid definition that is never freed.
     let descr = unsafe { Bound::from_owned_ptr_or_err(py, ffi::PyDescr_NewMethod(cls.as_type_ptr(), def))? };
     let _ = cell.set(py, Installed { cls: cls.clone().unbind(), fallback, ndarray });

@@ -1,8 +1,8 @@
 //! Bindings of `rotkit::batch::so2`: 2D rotations as `[cos θ, sin θ]` rows.
 
 use crate::marshal::{binary, broadcast_len, input, is_f32, output, rows, rows_mut, run, try_unary, unary, Float};
-use numpy::PyArrayMethods;
 use crate::quat::float_fn;
+use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 use rotkit::batch::so2 as k;
 
@@ -49,7 +49,12 @@ float_fn!(so2_angle_to, angle_to, (a, b));
 /// Slerp from `(n, 2)` rotations `a` to `b` at `(n, 1)` times `t`; each of length 1 or n.
 #[pyfunction]
 fn so2_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let (aa, ba, ta) = (input::<T>("self", a, 2)?, input::<T>("other", b, 2)?, input::<T>("t", t, 1)?);
         let (x, y, tt) = (rows::<T, 2>(&aa), rows::<T, 2>(&ba), rows::<T, 1>(&ta).as_flattened());
         let n = broadcast_len(("self", "other"), x.len(), y.len())?;

@@ -1,9 +1,7 @@
 //! Bindings of `rotkit::batch::so3`: 3D rotations as `[x, y, z, w]` rows.
 
 use crate::errors::{batch_error, value_error};
-use crate::marshal::{
-    binary, broadcast_len, input, is_f32, output, output_given, rotation, rows, rows_mut, run, try_unary, unary, Float,
-};
+use crate::marshal::{binary, broadcast_len, input, is_f32, output, output_given, rotation, rows, rows_mut, run, try_unary, unary, Float};
 use crate::quat::float_fn;
 use numpy::PyArrayMethods;
 use pyo3::prelude::*;
@@ -82,7 +80,12 @@ macro_rules! dispatch {
 /// Without `cls`, only the stored array (float64 callers, which never keep).
 #[pyfunction]
 #[pyo3(signature = (q, scalar_first, cls=None))]
-pub(crate) fn so3_from_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, scalar_first: bool, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn so3_from_quat<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    scalar_first: bool,
+    cls: Option<&Bound<'py, PyType>>,
+) -> PyResult<Bound<'py, PyAny>> {
     if !is_f32(q) {
         let stored = try_unary::<f64, 4, 4>(py, "quat", q, |i, o| k::from_quat(i, scalar_first, o))?;
         return rotation(cls, stored.into_any());
@@ -201,7 +204,12 @@ fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
 /// From `(n, len(seq))` Euler angles in radians.
 #[pyfunction]
 #[pyo3(signature = (seq, angles, cls=None))]
-pub(crate) fn so3_from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>, cls: Option<&Bound<'py, PyType>>) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn so3_from_euler<'py>(
+    py: Python<'py>,
+    seq: &str,
+    angles: &Bound<'py, PyAny>,
+    cls: Option<&Bound<'py, PyType>>,
+) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, s: EulerSeq, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let f = |i: &[T], o: &mut [[T; 4]]| k::from_euler(&s, i, o);
         match s.len() {
@@ -240,7 +248,12 @@ fn so3_to_euler<'py>(py: Python<'py>, seq: &str, q: &Bound<'py, PyAny>) -> PyRes
 
 /// From Davenport angles: `axes` `(m, 9)` (three unit axes per row, m = 1 or n), angles `(n, 3)`.
 #[pyfunction]
-fn so3_from_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: bool, angles: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+fn so3_from_davenport<'py>(
+    py: Python<'py>,
+    axes: &Bound<'py, PyAny>,
+    intrinsic: bool,
+    angles: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         binary::<T, 9, 3, 4>(py, ("axes", axes), ("angles", a), |ax, an, o| {
             let ax: &[[[T; 3]; 3]] = as_axes(ax);
@@ -252,8 +265,18 @@ fn so3_from_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic:
 
 /// To Davenport angles, and whether any rotation was at gimbal lock.
 #[pyfunction]
-fn so3_to_davenport<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, intrinsic: bool, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
-    fn imp<'py, T: Float>(py: Python<'py>, axes: &Bound<'py, PyAny>, i: bool, q: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, bool)> {
+fn so3_to_davenport<'py>(
+    py: Python<'py>,
+    axes: &Bound<'py, PyAny>,
+    intrinsic: bool,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<(Bound<'py, PyAny>, bool)> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        axes: &Bound<'py, PyAny>,
+        i: bool,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<(Bound<'py, PyAny>, bool)> {
         let aa = input::<T>("axes", axes, 9)?;
         let qa = input::<T>("quat", q, 4)?;
         let (ax, x) = (rows::<T, 9>(&aa), rows::<T, 4>(&qa));
@@ -312,8 +335,20 @@ fn as_axes<T: Float>(ax: &[[T; 9]]) -> &[[[T; 3]; 3]] {
 
 /// Slerp from `a` to `b` at `t`; each of length 1 or n.
 #[pyfunction]
-fn so3_slerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, normalized_linear: bool) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>, nl: bool) -> PyResult<Bound<'py, PyAny>> {
+fn so3_slerp<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+    normalized_linear: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+        nl: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let (aa, ba, ta) = (input::<T>("self", a, 4)?, input::<T>("other", b, 4)?, input::<T>("t", t, 1)?);
         let (x, y, tt) = (rows::<T, 4>(&aa), rows::<T, 4>(&ba), rows::<T, 1>(&ta).as_flattened());
         let n = broadcast_len(("self", "other"), x.len(), y.len())?;

@@ -481,15 +481,7 @@ fn finish<L: Lane, const EXT: bool>(g: &Atan2Args<L>, t: [L; 3], negate_last: bo
 /// sequence over 25 000 small-angle rotations each.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn angles_from_abcd<L: Lane, const EXT: bool>(
-    a: L,
-    b: L,
-    c: L,
-    d: L,
-    negate_last: bool,
-    mid: Middle,
-    p: &EulerPlan,
-) -> ([L; 3], L::Mask) {
+fn angles_from_abcd<L: Lane, const EXT: bool>(a: L, b: L, c: L, d: L, negate_last: bool, mid: Middle, p: &EulerPlan) -> ([L; 3], L::Mask) {
     let g = atan2_args(a, b, c, d, p);
     let t = [middle_atan2(&g, mid), atan2(g.y1, g.x1), atan2(g.y2, g.x2)];
     finish::<L, EXT>(&g, t, negate_last, mid, p)
@@ -549,7 +541,13 @@ pub fn davenport_frame<T: Real, const N: usize>(axes: &[[T; 3]; N]) -> Result<[[
     }
     for i in N..3 {
         let v = out[i - 1];
-        let k = if v[0].abs() <= v[1].abs() && v[0].abs() <= v[2].abs() { 0 } else if v[1].abs() <= v[2].abs() { 1 } else { 2 };
+        let k = if v[0].abs() <= v[1].abs() && v[0].abs() <= v[2].abs() {
+            0
+        } else if v[1].abs() <= v[2].abs() {
+            1
+        } else {
+            2
+        };
         let mut e = [0.0; 3];
         e[k] = 1.0;
         let c = cross(v, e);

@@ -2,10 +2,10 @@
 
 use crate::lanes::{Lane, Mask};
 use core::fmt::{Debug, Display};
-use num_traits::{Float, FloatConst};
 #[cfg(not(feature = "std"))]
 #[allow(unused_imports)]
 use num_traits::Float as _;
+use num_traits::{Float, FloatConst};
 
 mod sealed {
     pub trait Sealed {}
@@ -22,17 +22,7 @@ mod sealed {
 /// and float32 arrays still move half the bytes of float64 ones. On targets whose FPU
 /// has no f64 arithmetic that costs software emulation; rotkit chooses the accuracy.
 pub trait Real:
-    Float
-    + FloatConst
-    + Debug
-    + Display
-    + core::fmt::LowerExp
-    + Default
-    + Send
-    + Sync
-    + 'static
-    + core::iter::Sum
-    + sealed::Sealed
+    Float + FloatConst + Debug + Display + core::fmt::LowerExp + Default + Send + Sync + 'static + core::iter::Sum + sealed::Sealed
 {
     /// Whether this type is narrower than f64 (float32): its values are unit only to
     /// its own rounding, and the formulas that need `|q| = 1` take a Newton step in f64

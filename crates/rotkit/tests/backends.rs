@@ -35,7 +35,8 @@ fn all_ops<T: Real>(n: usize) -> Vec<(String, Vec<u64>)> {
     let rot_b: Vec<[T; 4]> = rot.iter().rev().copied().collect();
     let vec3: Vec<[T; 3]> = (0..n).map(|_| [next(), next(), next()].map(|x| T::c(2.0 * x))).collect();
     let t: Vec<T> = (0..n).map(|i| T::c(if i % 9 == 4 { 3.5 } else { (i % 11) as f64 / 10.0 })).collect();
-    let z: Vec<[T; 2]> = (0..n).map(|i| UnitComplex::from_angle(T::c(i as f64 * 0.37))).map(|u: UnitComplex<T>| [u.complex().re, u.complex().im]).collect();
+    let z: Vec<[T; 2]> =
+        (0..n).map(|i| UnitComplex::from_angle(T::c(i as f64 * 0.37))).map(|u: UnitComplex<T>| [u.complex().re, u.complex().im]).collect();
     let bits = |v: &[T]| -> Vec<u64> { v.iter().map(|x| x.widen().to_bits()).collect() };
     let mut got = Vec::new();
     let mut push = |name: &str, v: &[T]| got.push((name.to_string(), bits(v)));
@@ -50,7 +51,8 @@ fn all_ops<T: Real>(n: usize) -> Vec<(String, Vec<u64>)> {
     let mut normalized = vec![[T::zero(); 4]; n];
     batch::so3::from_quat_and_normalized(&quats, true, &mut o4, &mut normalized).unwrap();
     push("from_quat normalized", normalized.as_flattened());
-    for (name, a, b) in [("compose", &rot[..], &rot_b[..]), ("compose 1×n", &rot[..1], &rot_b[..]), ("compose n×1", &rot[..], &rot_b[..1])] {
+    for (name, a, b) in [("compose", &rot[..], &rot_b[..]), ("compose 1×n", &rot[..1], &rot_b[..]), ("compose n×1", &rot[..], &rot_b[..1])]
+    {
         batch::so3::compose(a, b, &mut o4);
         push(name, o4.as_flattened());
     }

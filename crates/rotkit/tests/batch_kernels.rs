@@ -134,7 +134,9 @@ macro_rules! batch_laws {
                 batch::so3::from_quat(&raw, false, &mut q).unwrap();
                 let mut normalized = vec![[T::zero(); 4]; n];
                 batch::so3::from_quat_and_normalized(&raw, false, &mut q, &mut normalized).unwrap();
-                check("from_quat normalized", n, &normalized, |i| UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().to_xyzw());
+                check("from_quat normalized", n, &normalized, |i| {
+                    UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().to_xyzw()
+                });
                 let mut s = vec![[T::zero(); 1]; n];
                 batch::so3::magnitude(&a, s.as_flattened_mut());
                 check("magnitude", n, &s, |i| [rot(&a[i]).magnitude()]);
@@ -232,9 +234,21 @@ macro_rules! batch_laws {
                 let (a, b) = (rotations(n, 10), rotations(n, 11));
                 // t outside [0, 1] too: |t| times the angle beyond π leaves the series, and
                 // those rows take libm's power, mixed in one batch with the others.
-                let t: Vec<T> = (0..n).map(|i| T::c(if i % 5 == 0 { 6.0 } else if i % 7 == 0 { -4.0 } else { i as f64 / n as f64 })).collect();
+                let t: Vec<T> = (0..n)
+                    .map(|i| {
+                        T::c(if i % 5 == 0 {
+                            6.0
+                        } else if i % 7 == 0 {
+                            -4.0
+                        } else {
+                            i as f64 / n as f64
+                        })
+                    })
+                    .collect();
                 let mut out = vec![[T::zero(); 4]; n];
-                for (x, y, s) in [(&a[..], &b[..], &t[..]), (&a[..1], &b[..], &t[..1]), (&a[..1], &b[..1], &t[..]), (&a[..], &b[..1], &t[..1])] {
+                for (x, y, s) in
+                    [(&a[..], &b[..], &t[..]), (&a[..1], &b[..], &t[..1]), (&a[..1], &b[..1], &t[..]), (&a[..], &b[..1], &t[..1])]
+                {
                     batch::so3::slerp(x, y, s, &mut out);
                     check("slerp", n, &out, |i| rot(&at(x, i)).slerp(rot(&at(y, i)), at(s, i)).to_xyzw());
                     batch::so3::nlerp(x, y, s, &mut out);

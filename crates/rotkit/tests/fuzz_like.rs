@@ -26,9 +26,28 @@ impl SplitMix {
 }
 
 const SPECIAL: [f64; 22] = [
-    0.0, -0.0, 1.0, -1.0, 0.5, 2.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, f64::MIN_POSITIVE,
-    5e-324, -5e-324, f64::MAX, f64::MIN, 1e-150, 1e150, 1e-300, 1e300, std::f64::consts::PI,
-    std::f64::consts::FRAC_PI_2, 1e-8, 3.0,
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    0.5,
+    2.0,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    f64::MIN_POSITIVE,
+    5e-324,
+    -5e-324,
+    f64::MAX,
+    f64::MIN,
+    1e-150,
+    1e150,
+    1e-300,
+    1e300,
+    std::f64::consts::PI,
+    std::f64::consts::FRAC_PI_2,
+    1e-8,
+    3.0,
 ];
 
 /// One float, as f64: special, moderate, log-uniform from 1e-300 to 1e300, or raw bits.

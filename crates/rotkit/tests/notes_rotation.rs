@@ -35,12 +35,7 @@ fn zyx_closed_form(a: f64, b: f64, g: f64) -> [f64; 4] {
     let (sz, cz) = (a / 2.0).sin_cos();
     let (sy, cy) = (b / 2.0).sin_cos();
     let (sx, cx) = (g / 2.0).sin_cos();
-    [
-        cz * cy * cx + sz * sy * sx,
-        cz * cy * sx - sz * sy * cx,
-        cz * sy * cx + sz * cy * sx,
-        sz * cy * cx - cz * sy * sx,
-    ]
+    [cz * cy * cx + sz * sy * sx, cz * cy * sx - sz * sy * cx, cz * sy * cx + sz * cy * sx, sz * cy * cx - cz * sy * sx]
 }
 
 const Q10: [f64; 4] = [0.18071281, 0.60670195, -0.18071281, -0.75272738];

@@ -159,7 +159,6 @@ pub(crate) trait Kernel<const A: usize, const B: usize, const C: usize, const D:
     fn eval<L: Lane>(&self, a: [L; A], b: [L; B], c: [L; C]) -> ([L; D], L::Mask);
 }
 
-
 /// An input of [`run`]: one row per output row, or one row for all of them.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Arg<'a, R> {
@@ -289,8 +288,8 @@ struct Block<'k, 'a, S, T, K, const A: usize, const B: usize, const C: usize, co
 }
 
 #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usize, const C: usize, const D: usize>
-    pulp::NullaryFnOnce for Block<'_, '_, S, T, K, A, B, C, D>
+impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usize, const C: usize, const D: usize> pulp::NullaryFnOnce
+    for Block<'_, '_, S, T, K, A, B, C, D>
 {
     type Output = bool;
 
@@ -329,7 +328,8 @@ impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usiz
         while i < n {
             let len = lanes.min(n - i);
             if len == lanes {
-                let (y, m) = k.eval(s.load(&ra[i * sa..i * sa + lanes]), s.load(&rb[i * sb..i * sb + lanes]), s.load(&rc[i * sc..i * sc + lanes]));
+                let (y, m) =
+                    k.eval(s.load(&ra[i * sa..i * sa + lanes]), s.load(&rb[i * sb..i * sb + lanes]), s.load(&rc[i * sc..i * sc + lanes]));
                 s.store(y, &mut out[i..i + lanes]);
                 flag = flag | m;
             } else {
@@ -453,7 +453,8 @@ mod avx2 {
             }
             if let (4, Some(f)) = (K, T::as_f32s(flat)) {
                 let t = transpose4(s, [m128(&f[0..4]), m128(&f[4..8]), m128(&f[8..12]), m128(&f[12..16])]);
-                let w = [s.avx._mm256_cvtps_pd(t[0]), s.avx._mm256_cvtps_pd(t[1]), s.avx._mm256_cvtps_pd(t[2]), s.avx._mm256_cvtps_pd(t[3])];
+                let w =
+                    [s.avx._mm256_cvtps_pd(t[0]), s.avx._mm256_cvtps_pd(t[1]), s.avx._mm256_cvtps_pd(t[2]), s.avx._mm256_cvtps_pd(t[3])];
                 return lanes_of(s, [cast(w[0]), cast(w[1]), cast(w[2]), cast(w[3])]);
             }
             if let (3, Some(f)) = (K, T::as_f64s(flat)) {
@@ -529,7 +530,8 @@ mod avx2 {
                     return;
                 }
                 if let Some(f) = T::as_f32s_mut(flat) {
-                    let (x, y, z) = (s.avx._mm256_cvtpd_ps(cast(v[0].1)), s.avx._mm256_cvtpd_ps(cast(v[1].1)), s.avx._mm256_cvtpd_ps(cast(v[2].1)));
+                    let (x, y, z) =
+                        (s.avx._mm256_cvtpd_ps(cast(v[0].1)), s.avx._mm256_cvtpd_ps(cast(v[1].1)), s.avx._mm256_cvtpd_ps(cast(v[2].1)));
                     let even = |u: __m128, w: __m128| s.sse._mm_shuffle_ps::<{ sh(0, 2, 0, 2) }>(u, w);
                     let a = even(s.sse._mm_shuffle_ps::<{ sh(0, 0, 0, 0) }>(x, y), s.sse._mm_shuffle_ps::<{ sh(0, 0, 1, 1) }>(z, x));
                     let b = even(s.sse._mm_shuffle_ps::<{ sh(1, 1, 1, 1) }>(y, z), s.sse._mm_shuffle_ps::<{ sh(2, 2, 2, 2) }>(x, y));

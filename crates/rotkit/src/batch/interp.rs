@@ -3,11 +3,11 @@
 //! Keyframe times are `&[T]`, one per keyframe; query times one per output row.
 
 use super::try_map;
-use alloc::vec::Vec;
 use crate::so2::stats::{align_vectors_2d, circular_mean};
 use crate::so3::align::align_vectors;
 use crate::so3::{mean, spline};
 use crate::{Error, Quaternion, Real, UnitComplex, UnitQuaternion};
+use alloc::vec::Vec;
 use num_complex::Complex;
 
 type Q<T> = [T; 4];

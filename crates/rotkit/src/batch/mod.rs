@@ -101,11 +101,7 @@ mod pool {
             }
         }
         let p = Arc::new(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .thread_name(|i| format!("rotkit-{i}"))
-                .build()
-                .expect("rayon thread pool"),
+            rayon::ThreadPoolBuilder::new().num_threads(n).thread_name(|i| format!("rotkit-{i}")).build().expect("rayon thread pool"),
         );
         *guard = Some((n, p.clone()));
         p
@@ -166,7 +162,11 @@ pub(crate) fn zip_map<A: Sync, B: Sync, O: Send>(a: &[A], b: &[B], out: &mut [O]
 
 /// `out[i] = f(inp[i])?`. On failure returns the first failing index and its error;
 /// `out` is then partly written, and the caller must discard it.
-pub(crate) fn try_map<I: Sync, O: Send>(inp: &[I], out: &mut [O], f: impl Fn(&I) -> Result<O> + Sync) -> core::result::Result<(), (usize, Error)> {
+pub(crate) fn try_map<I: Sync, O: Send>(
+    inp: &[I],
+    out: &mut [O],
+    f: impl Fn(&I) -> Result<O> + Sync,
+) -> core::result::Result<(), (usize, Error)> {
     assert_eq!(inp.len(), out.len(), "try_map: input and output lengths differ");
     let first = First::new();
     chunks_at(out, |o, s| {
@@ -279,12 +279,8 @@ pub(crate) fn find_first<I: Sync>(inp: &[I], pred: impl Fn(&I) -> bool + Sync) -
     #[cfg(feature = "rayon")]
     if inp.len() >= SCAN_MIN && num_threads() >= 2 {
         use rayon::prelude::*;
-        return pool::get().install(|| {
-            inp.par_chunks(CHUNK)
-                .enumerate()
-                .filter_map(|(c, ch)| ch.iter().position(&pred).map(|j| c * CHUNK + j))
-                .min()
-        });
+        return pool::get()
+            .install(|| inp.par_chunks(CHUNK).enumerate().filter_map(|(c, ch)| ch.iter().position(&pred).map(|j| c * CHUNK + j)).min());
     }
     let _ = SCAN_MIN;
     inp.iter().position(&pred)

@@ -102,7 +102,12 @@ impl<T: Real, const SF: bool> Kernel<4, 4, 0, 4> for Normalized<T, SF> {
         let band = u.w.splat(T::eps().widen() * (1.0 + 1.0 / 256.0));
         let kept = (u.norm2_lanes() - u.w.splat(1.0)).abs().le(band);
         let m = near_unit(near_unit(u)).to_xyzw();
-        let pick = [L::select(kept, m[0], stored[0]), L::select(kept, m[1], stored[1]), L::select(kept, m[2], stored[2]), L::select(kept, m[3], stored[3])];
+        let pick = [
+            L::select(kept, m[0], stored[0]),
+            L::select(kept, m[1], stored[1]),
+            L::select(kept, m[2], stored[2]),
+            L::select(kept, m[3], stored[3]),
+        ];
         (pick, u.w.none())
     }
 }

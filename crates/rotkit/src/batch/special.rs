@@ -1,8 +1,8 @@
 //! The kernels' own `atan2` over slices, on the selected backend: for measuring its
 //! error against mpmath (`tests/test_vmath.py`) and its speed. Not needed to use rotkit.
 
-use super::dispatch::{self, Arg, Kernel};
 use super::chunks_at;
+use super::dispatch::{self, Arg, Kernel};
 use crate::lanes::{atan2, atan2_minus_half_pi, atan2_nonneg, Lane};
 use crate::Error;
 

@@ -39,8 +39,8 @@ pub(crate) mod simd;
 
 pub(crate) use atan2::atan2_nonneg;
 pub use atan2::{atan2, atan2_minus_half_pi};
-pub(crate) use series::PI2;
 pub use series::half_angle_sincos;
+pub(crate) use series::PI2;
 
 use core::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Sub};
 
@@ -67,9 +67,7 @@ impl Mask for bool {
 /// every implementation, and [`max`](Lane::max), [`min`](Lane::min) are defined by
 /// [`select`](Lane::select), not by the hardware's `max`, whose NaN and signed-zero
 /// rules differ between instruction sets.
-pub trait Lane:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
-{
+pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
     /// The result of a comparison.
     type Mask: Mask;
 

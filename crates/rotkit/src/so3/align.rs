@@ -3,9 +3,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
 
 use super::{cross, dot3, UnitQuaternion};
+use crate::error::WeightError;
 use crate::linalg::sym_eig;
 use crate::scalar::norm3;
-use crate::error::WeightError;
 use crate::{Error, Quaternion, Real, Result};
 #[cfg(not(feature = "std"))]
 #[allow(unused_imports)]
@@ -44,12 +44,7 @@ pub struct Alignment<T> {
 /// Different lengths, a negative, NaN or second infinite weight, non-finite vectors,
 /// a zero primary vector, or (finite weights) a rotation that the data do not
 /// determine: `s₂ + s₃' ≈ 0`, as when all vectors are parallel or zero.
-pub fn align_vectors<T: Real>(
-    a: &[[T; 3]],
-    b: &[[T; 3]],
-    weights: Option<&[T]>,
-    want_sensitivity: bool,
-) -> Result<Alignment<T>> {
+pub fn align_vectors<T: Real>(a: &[[T; 3]], b: &[[T; 3]], weights: Option<&[T]>, want_sensitivity: bool) -> Result<Alignment<T>> {
     let n = a.len();
     if b.len() != n {
         return Err(Error::LengthMismatch { what: "vectors in b (one per vector in a)", expected: n, got: b.len() });
@@ -90,12 +85,7 @@ pub fn align_vectors<T: Real>(
     align_davenport(a, b, &wt, want_sensitivity)
 }
 
-fn align_davenport<T: Real>(
-    a: &[[T; 3]],
-    b: &[[T; 3]],
-    wt: &impl Fn(usize) -> T,
-    want_sensitivity: bool,
-) -> Result<Alignment<T>> {
+fn align_davenport<T: Real>(a: &[[T; 3]], b: &[[T; 3]], wt: &impl Fn(usize) -> T, want_sensitivity: bool) -> Result<Alignment<T>> {
     let n = a.len();
     let mut m = [[T::zero(); 3]; 3]; // B = Σ w a bᵀ
     let mut wsum = T::zero();
@@ -172,7 +162,13 @@ pub fn minimal_rotation<T: Real>(a: [T; 3], b: [T; 3]) -> UnitQuaternion<T> {
         [c[0] / cn, c[1] / cn, c[2] / cn]
     } else {
         let ax = [a[0].abs(), a[1].abs(), a[2].abs()];
-        let i = if ax[0] <= ax[1] && ax[0] <= ax[2] { 0 } else if ax[1] <= ax[2] { 1 } else { 2 };
+        let i = if ax[0] <= ax[1] && ax[0] <= ax[2] {
+            0
+        } else if ax[1] <= ax[2] {
+            1
+        } else {
+            2
+        };
         let mut e = [T::zero(); 3];
         e[i] = T::one();
         let p = cross(e, a);
@@ -242,10 +238,7 @@ mod tests {
 
     both_widths!(noiseless_data_recovers_the_rotation, |tol: f64, _: core::marker::PhantomData<T>| {
         let c = rot::<T>();
-        let b: Vec<[T; 3]> = [[1.0, 2.0, 3.0], [-1.0, 0.5, 0.0], [0.0, 0.0, -2.0]]
-            .iter()
-            .map(|v| v.map(T::c))
-            .collect();
+        let b: Vec<[T; 3]> = [[1.0, 2.0, 3.0], [-1.0, 0.5, 0.0], [0.0, 0.0, -2.0]].iter().map(|v| v.map(T::c)).collect();
         let a: Vec<[T; 3]> = b.iter().map(|&v| c.rotate(v)).collect();
         let r = align_vectors(&a, &b, None, true).unwrap();
         assert!(r.rotation.angle_to(c).to_f64().unwrap() < tol);

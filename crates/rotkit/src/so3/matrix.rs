@@ -138,26 +138,11 @@ impl<T: Real> UnitQuaternion<T> {
         let q = if tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2] {
             Quaternion::new(one + tr, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1])
         } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
-            Quaternion::new(
-                m[2][1] - m[1][2],
-                one - tr + T::c(2.0) * m[0][0],
-                m[1][0] + m[0][1],
-                m[2][0] + m[0][2],
-            )
+            Quaternion::new(m[2][1] - m[1][2], one - tr + T::c(2.0) * m[0][0], m[1][0] + m[0][1], m[2][0] + m[0][2])
         } else if m[1][1] >= m[2][2] {
-            Quaternion::new(
-                m[0][2] - m[2][0],
-                m[0][1] + m[1][0],
-                one - tr + T::c(2.0) * m[1][1],
-                m[2][1] + m[1][2],
-            )
+            Quaternion::new(m[0][2] - m[2][0], m[0][1] + m[1][0], one - tr + T::c(2.0) * m[1][1], m[2][1] + m[1][2])
         } else {
-            Quaternion::new(
-                m[1][0] - m[0][1],
-                m[0][2] + m[2][0],
-                m[1][2] + m[2][1],
-                one - tr + T::c(2.0) * m[2][2],
-            )
+            Quaternion::new(m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], one - tr + T::c(2.0) * m[2][2])
         };
         Self(q.normalize())
     }
@@ -232,7 +217,10 @@ impl<T: Real> UnitQuaternion<T> {
         if !q.0.is_finite() {
             // The Newton iteration over/underflowed: the matrix is too ill-conditioned for
             // this precision (seen in f32 with condition numbers ~1e36). An error, not NaN.
-            return Err(Error::NotOrthogonal { residual: orthogonality_residual(m).to_f64().unwrap_or(f64::NAN), tol: orthogonal_tol(data_eps).to_f64().unwrap_or(0.0) });
+            return Err(Error::NotOrthogonal {
+                residual: orthogonality_residual(m).to_f64().unwrap_or(f64::NAN),
+                tol: orthogonal_tol(data_eps).to_f64().unwrap_or(0.0),
+            });
         }
         Ok(q)
     }

@@ -3,8 +3,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(x > y)` is deliberate: it is also true for NaN.
 
 use super::UnitQuaternion;
-use crate::linalg::sym_eig;
 use crate::error::WeightError;
+use crate::linalg::sym_eig;
 use crate::{Error, Quaternion, Real, Result};
 
 /// The weighted chordal L2 mean of rotations: the unit eigenvector of the largest
@@ -85,11 +85,7 @@ fn w_of<T: Real>(l: UnitQuaternion<T>, p: UnitQuaternion<T>, r: UnitQuaternion<T
 /// magnitude (largest `|w|`), with the indices of `l` and `r` (scipy's `Rotation.reduce`).
 /// An empty `left` or `right` stands for the identity alone. Ties go to the first pair
 /// in `left`-major order, as scipy's `argmax` does.
-pub fn reduce<T: Real>(
-    p: UnitQuaternion<T>,
-    left: &[UnitQuaternion<T>],
-    right: &[UnitQuaternion<T>],
-) -> (UnitQuaternion<T>, usize, usize) {
+pub fn reduce<T: Real>(p: UnitQuaternion<T>, left: &[UnitQuaternion<T>], right: &[UnitQuaternion<T>]) -> (UnitQuaternion<T>, usize, usize) {
     let id = [UnitQuaternion::identity()];
     let ls = if left.is_empty() { &id[..] } else { left };
     let rs = if right.is_empty() { &id[..] } else { right };

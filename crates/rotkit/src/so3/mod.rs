@@ -36,9 +36,9 @@ pub(crate) mod rotvec;
 #[cfg(feature = "alloc")]
 pub mod spline;
 
-pub use matrix::{det3, polar3};
 #[cfg(feature = "std")]
 pub(crate) use interp::{pow_series, slerp_series};
+pub use matrix::{det3, polar3};
 
 use crate::{Error, Quaternion, Real, Result};
 use core::ops::{Mul, MulAssign};

@@ -144,10 +144,7 @@ fn rotvec_dot_to_rate<T: Real>(rho: V<T>, d: V<T>) -> V<T> {
     let th = dot3(rho, rho).sqrt();
     let (k1, k2) = if th < T::c(SMALL) {
         let t2 = th * th;
-        (
-            T::c(0.5) - t2 / T::c(24.0) + t2 * t2 / T::c(720.0),
-            T::c(1.0 / 6.0) - t2 / T::c(120.0) + t2 * t2 / T::c(5040.0),
-        )
+        (T::c(0.5) - t2 / T::c(24.0) + t2 * t2 / T::c(720.0), T::c(1.0 / 6.0) - t2 / T::c(120.0) + t2 * t2 / T::c(5040.0))
     } else {
         ((T::one() - th.cos()) / (th * th), (th - th.sin()) / (th * th * th))
     };

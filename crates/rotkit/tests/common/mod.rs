@@ -88,12 +88,7 @@ pub fn angle_diff(a: f64, b: f64) -> f64 {
 pub fn hamilton(p: [f64; 4], q: [f64; 4]) -> [f64; 4] {
     let [a, b, c, d] = p;
     let [e, f, g, h] = q;
-    [
-        a * e - b * f - c * g - d * h,
-        b * e + a * f - d * g + c * h,
-        c * e + d * f + a * g - b * h,
-        d * e - c * f + b * g + a * h,
-    ]
+    [a * e - b * f - c * g - d * h, b * e + a * f - d * g + c * h, c * e + d * f + a * g - b * h, d * e - c * f + b * g + a * h]
 }
 
 pub fn mat_vec<const N: usize, T: Real>(m: &[[T; N]; N], v: [T; N]) -> [T; N] {
@@ -153,8 +148,8 @@ pub fn rodrigues<T: Real>(n: [T; 3], angle: T) -> [[T; 3]; 3] {
 
 /// All 24 Euler conventions: 12 axis sequences, intrinsic (upper) and extrinsic (lower).
 pub const SEQUENCES: [&str; 24] = [
-    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz", "xzy", "yxz", "yzx",
-    "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx",
+    "xzx", "yxy", "yzy", "zxz", "zyz",
 ];
 
 pub fn axis_index(c: char) -> usize {
@@ -228,12 +223,10 @@ pub fn moderate_quat<T: Real>() -> impl Strategy<Value = Quaternion<T>> {
 
 /// A unit vector in R³.
 pub fn unit3() -> impl Strategy<Value = [f64; 3]> {
-    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
-        .prop_filter("axis too short", |a| norm_f64(a) > 0.1)
-        .prop_map(|a| {
-            let n = norm_f64(&a);
-            a.map(|x| x / n)
-        })
+    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0].prop_filter("axis too short", |a| norm_f64(a) > 0.1).prop_map(|a| {
+        let n = norm_f64(&a);
+        a.map(|x| x / n)
+    })
 }
 
 pub fn vector3<T: Real>() -> impl Strategy<Value = [T; 3]> {
