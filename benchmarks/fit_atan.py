@@ -1,4 +1,4 @@
-"""Prints the constants of `crates/rotkit/src/batch/vmath.rs` (the kernels' atan2).
+"""Prints the constants of `crates/rotkit/src/lanes/atan2.rs` (the core's atan2).
 
 P: a Chebyshev fit (mpmath.chebyfit, near-minimax) of (atan √u − √u) / u^{3/2} on
 [0, tan²(π/8)], 12 coefficients, ascending powers of u, with the largest error it

@@ -1,4 +1,4 @@
-"""Prints the series constants of `batch::vmath::rotvec_quat` (the from_rotvec kernel).
+"""Prints the series constants of `rotkit::lanes::half_angle_sincos` (the rotation-vector series).
 
 With h = θ/2 and u = h² ≤ π²/4 (θ ≤ π):
 

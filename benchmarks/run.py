@@ -451,9 +451,9 @@ def main(argv=None) -> int:
         "## float32 (N = 10⁶)",
         "",
         "float32 is stored and returned as float32 and computed in float64 per element, rounded once "
-        "(docs/conventions.md). compose and apply run their AVX2 + FMA build here "
-        f"(`rotkit.simd_backend()`: {_rk.simd_backend()}): four elements per register, "
-        "widened in registers (`crates/rotkit/src/batch/simd.rs`).",
+        "(docs/conventions.md). The kernels run on the backend "
+        f"`{_rk.simd_backend()}` (`rotkit.simd_backend()`): with AVX2, four rows per register, "
+        "widened in registers (`crates/rotkit/src/batch/dispatch.rs`).",
         "",
         *f32,
         "",

@@ -1,4 +1,4 @@
-"""The from_rotvec kernel (rotkit::batch::vmath::rotvec_quat) against mpmath and scipy.
+"""The from_rotvec series (rotkit::so3::rotvec::from_rotvec_series over rotkit::lanes::half_angle_sincos) against mpmath and scipy.
 
 For angles up to π the kernel evaluates sin(θ/2)/θ and cos(θ/2) as series in |v|²
 (no libm call); beyond π it hands the vector to the core's sin/cos form. These tests

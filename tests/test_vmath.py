@@ -1,4 +1,4 @@
-"""The kernels' own atan2 (rotkit::batch::vmath, behind as_euler) against mpmath.
+"""The core's atan2 (rotkit::lanes::atan2, behind as_euler and slerp) against mpmath.
 
 The Euler kernels call it instead of libm's: it must stay within 0.7 ulp (the bound
 its module notes derive: 0.5 for the last rounding, up to 0.15 for the tail t³P(t²),

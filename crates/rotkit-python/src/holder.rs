@@ -83,7 +83,9 @@ unsafe extern "C" fn get(obj: *mut ffi::PyObject, name: *mut c_void) -> *mut ffi
     // SAFETY: the interpreter calls getters with the GIL held, on an instance of the
     // type (the descriptor checks it), whose layout is `Holder`.
     let py = unsafe { Python::assume_attached() };
+    // SAFETY: as above, `obj` is an instance whose layout is `Holder`.
     let h = unsafe { holder(obj) };
+    // SAFETY: `h` points at the live `Holder` of `obj`, and the GIL is held.
     unsafe {
         if !(*h).arr.is_null() {
             ffi::Py_INCREF((*h).arr);
@@ -95,11 +97,13 @@ unsafe extern "C" fn get(obj: *mut ffi::PyObject, name: *mut c_void) -> *mut ffi
             return std::ptr::null_mut();
         }
     }
+    // SAFETY: `h` is the live `Holder` of `obj` (above); its row is of its kind.
     let made = std::panic::catch_unwind(|| unsafe { materialize(py, (*h).row, (*h).kind) }.unbind());
     let Ok(a) = made else {
         pyo3::panic::PanicException::new_err("rotkit: could not make the array of a rotation").restore(py);
         return std::ptr::null_mut();
     };
+    // SAFETY: `h` is the live `Holder` of `obj`; the GIL is held.
     unsafe {
         // Creating the array can run the garbage collector and so other Python code,
         // which may have made the array meanwhile: keep the first.
@@ -377,11 +381,18 @@ pub fn one_array<const K: usize>(ndarray: &Bound<'_, PyType>, a: &Bound<'_, PyAn
     // SAFETY: K contiguous, aligned elements of the type `type_num` names, copied at
     // once with the GIL held, so nothing writes them meanwhile.
     let data = unsafe { (*a.as_array_ptr()).fields.data };
-    match dt.num() {
-        n if n == NPY_TYPES::NPY_FLOAT as i32 => Some(Vals::F32(unsafe { *data.cast::<[f32; K]>() })),
-        n if n == NPY_TYPES::NPY_DOUBLE as i32 => Some(Vals::F64(unsafe { *data.cast::<[f64; K]>() })),
-        _ => None,
+    let num = dt.num();
+    if num == NPY_TYPES::NPY_FLOAT as i32 {
+        // SAFETY: `data` holds K float32 elements (the dtype just checked).
+        let v = unsafe { *data.cast::<[f32; K]>() };
+        return Some(Vals::F32(v));
     }
+    if num == NPY_TYPES::NPY_DOUBLE as i32 {
+        // SAFETY: `data` holds K float64 elements (the dtype just checked).
+        let v = unsafe { *data.cast::<[f64; K]>() };
+        return Some(Vals::F64(v));
+    }
+    None
 }
 
 /// A fresh array holding `row`: shape `(K,)`, or `(3, 3)` for `K = 9` (a matrix).
@@ -390,6 +401,7 @@ pub fn fresh_array<'py, T: Float, const K: usize>(py: Python<'py>, row: [T; K]) 
     let shape: &[usize] = if K == 9 { &[3, 3] } else { &[K] };
     // SAFETY: a fresh C-contiguous array of K elements, filled entirely before it is exposed.
     let out = unsafe { PyArrayDyn::<T>::new(py, shape, false) };
+    // SAFETY: the array was made a line above and is not yet visible to Python.
     unsafe { out.as_slice_mut() }.expect("a fresh array is contiguous").copy_from_slice(&row);
     out.into_any()
 }

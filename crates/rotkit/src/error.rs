@@ -225,5 +225,5 @@ impl From<TimesError> for Error {
     }
 }
 
-/// `Result` with rotkit's [`Error`].
+/// `Result` with rotkit's [`Error`](enum@Error).
 pub type Result<T> = core::result::Result<T, Error>;

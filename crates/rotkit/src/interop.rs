@@ -17,8 +17,8 @@
 //! scalar part everywhere; `mint` and `glam` store `x, y, z, w`, nalgebra `i, j, k, w`).
 //!
 //! The `serde` feature derives `Serialize`/`Deserialize` for [`Quaternion`](crate::Quaternion)
-//! (as `{w, x, y, z}`), the unit types (as their components, normalized and checked when
-//! read) and [`EulerSeq`](crate::EulerSeq) (as its string); `approx` implements
+//! (as `{w, x, y, z}`), the unit types (as their components; when read, kept if unit to a
+//! few ulps, so a round trip is exact, else normalized, and an error if zero or not finite) and [`EulerSeq`](crate::EulerSeq) (as its string); `approx` implements
 //! `AbsDiffEq`, `RelativeEq` and `UlpsEq` for the value types, component-wise.
 
 #[cfg(feature = "mint")]
@@ -160,9 +160,15 @@ mod serde_impl {
         }
     }
     impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<T> {
-        /// Normalized when read; a zero or non-finite quaternion is an error.
+        /// Kept as read when it is unit to a few ulps (so a round trip is exact), else
+        /// normalized; a zero or non-finite quaternion is an error.
         fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-            UnitQuaternion::try_new(Quaternion::deserialize(d)?).map_err(D::Error::custom)
+            let q = Quaternion::<T>::deserialize(d)?;
+            let unit = q.is_finite() && (q.wide().norm2_lanes() - 1.0).abs() <= 4.0 * T::eps().widen();
+            if unit {
+                return Ok(UnitQuaternion::new_unchecked(q));
+            }
+            UnitQuaternion::try_new(q).map_err(D::Error::custom)
         }
     }
     impl<T: Real + Serialize> Serialize for UnitComplex<T> {
@@ -171,9 +177,15 @@ mod serde_impl {
         }
     }
     impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for UnitComplex<T> {
-        /// Normalized when read; zero or non-finite is an error.
+        /// Kept as read when unit to a few ulps, else normalized; zero or non-finite is
+        /// an error.
         fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-            UnitComplex::try_from_complex(num_complex::Complex::deserialize(d)?).map_err(D::Error::custom)
+            let z = num_complex::Complex::<T>::deserialize(d)?;
+            let (re, im) = (z.re.widen(), z.im.widen());
+            if re.is_finite() && im.is_finite() && (re * re + im * im - 1.0).abs() <= 4.0 * T::eps().widen() {
+                return Ok(UnitComplex::new_unchecked(z));
+            }
+            UnitComplex::try_from_complex(z).map_err(D::Error::custom)
         }
     }
     impl Serialize for EulerSeq {

@@ -1,4 +1,5 @@
 //! Small dense linear algebra the rotation algorithms need: a symmetric eigensolver.
+#![allow(clippy::needless_range_loop)] // Jacobi's rotations read clearest with the indices of the book
 
 use crate::Real;
 

@@ -55,7 +55,7 @@ fn value(g: &mut SplitMix) -> f64 {
     let s = if g.next() & 1 == 0 { 1.0 } else { -1.0 };
     match g.next() % 8 {
         0 | 1 => SPECIAL[(g.next() % SPECIAL.len() as u64) as usize],
-        2 | 3 | 4 => s * g.unit() * 4.0,
+        2..=4 => s * g.unit() * 4.0,
         5 => s * 10f64.powf(g.unit() * 600.0 - 300.0),
         6 => std::f64::consts::PI * (1.0 - 10f64.powf(-g.unit() * 15.0)) * s,
         _ => f64::from_bits(g.next()),

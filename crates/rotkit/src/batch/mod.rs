@@ -89,7 +89,9 @@ pub fn set_num_threads(n: usize) -> Result<()> {
 mod pool {
     use std::sync::{Arc, Mutex, OnceLock};
 
-    static POOL: OnceLock<Mutex<Option<(usize, Arc<rayon::ThreadPool>)>>> = OnceLock::new();
+    /// The pool, with the thread count it was built for.
+    type Shared = Mutex<Option<(usize, Arc<rayon::ThreadPool>)>>;
+    static POOL: OnceLock<Shared> = OnceLock::new();
 
     /// The pool of [`super::num_threads`] threads, rebuilt when that changes.
     pub(super) fn get() -> Arc<rayon::ThreadPool> {
@@ -184,6 +186,9 @@ pub(crate) fn try_map<I: Sync, O: Send>(
     first.into_result()
 }
 
+/// The three inputs of [`lanes`] (an unused one is [`none`]).
+pub(crate) type Inputs<'a, T, const A: usize, const B: usize, const C: usize> = (&'a [[T; A]], &'a [[T; B]], &'a [[T; C]]);
+
 /// Rows `a[i]`, `b[i]`, `c[i]` (each of length 1 or `out.len()`) through the lane
 /// formula `k` on the selected backend, split over threads. Where `k` flags rows of a
 /// chunk, `on_flag(start, chunk)` runs on that chunk while it is in cache (to redo the
@@ -191,7 +196,7 @@ pub(crate) fn try_map<I: Sync, O: Send>(
 /// returns is the result.
 pub(crate) fn lanes<T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usize, const C: usize, const D: usize>(
     k: &K,
-    (a, b, c): (&[[T; A]], &[[T; B]], &[[T; C]]),
+    (a, b, c): Inputs<'_, T, A, B, C>,
     out: &mut [[T; D]],
     on_flag: impl Fn(usize, &mut [[T; D]]) -> Option<usize> + Sync,
 ) -> Option<usize> {

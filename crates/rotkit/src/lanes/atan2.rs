@@ -59,8 +59,7 @@ const FRAC_PI_2: (f64, f64) = (1.5707963267950618, -1.6513995372426591e-13);
 const PI: (f64, f64) = (3.1415926535901235, -3.3027990744853183e-13);
 
 /// `K − π/2` for `K` = 0, π/2, π.
-const LESS_HALF_PI: [(f64, f64); 3] =
-    [(-FRAC_PI_2.0, -FRAC_PI_2.1), (FRAC_PI_2.0 - FRAC_PI_2.0, FRAC_PI_2.1 - FRAC_PI_2.1), (PI.0 - FRAC_PI_2.0, PI.1 - FRAC_PI_2.1)];
+const LESS_HALF_PI: [(f64, f64); 3] = [(-FRAC_PI_2.0, -FRAC_PI_2.1), (0.0, 0.0), (PI.0 - FRAC_PI_2.0, PI.1 - FRAC_PI_2.1)];
 const PLAIN: [(f64, f64); 3] = [(0.0, 0.0), FRAC_PI_2, PI];
 
 /// `atan2(y, x)` in [−π, π], within 0.7 ulp, for `max(|x|, |y|)` zero or in

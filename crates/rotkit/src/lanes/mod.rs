@@ -104,6 +104,7 @@ pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Se
     }
     /// Neither NaN nor infinite: `self − self` is 0 exactly then.
     #[inline(always)]
+    #[allow(clippy::eq_op)] // x − x is the test: NaN for inf and NaN, 0 otherwise
     fn is_finite(self) -> Self::Mask {
         (self - self).eq(self.splat(0.0))
     }

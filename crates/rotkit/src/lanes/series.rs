@@ -65,7 +65,7 @@ fn horner<L: Lane, const N: usize>(c: &[f64; N], u: L) -> L {
 
 /// For `θ² = w + w_lo` (`w_lo` the rounding error of `w`, or 0): `(s_hi, s_lo, c)` with
 /// `s_hi + s_lo = sin(θ/2)/θ` as a double-double and `c = cos(θ/2)`, for `θ² ≤ π²`
-/// (beyond it the values are meaningless; the callers test [`PI2`]).
+/// (beyond it the values are meaningless; the callers test `θ² ≤ π²`).
 ///
 /// The terms that matter, `1/2 − θ²/48` and `1 − θ²/8`, are formed as double-doubles
 /// (Fast2Sum: `1 − w/8` is exact when it is not Fast2Sum's case, by Sterbenz); the

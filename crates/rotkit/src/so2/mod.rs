@@ -126,6 +126,7 @@ impl<T: Real> UnitComplex<T> {
         }
         let [[a, b], [c, d]] = m.map(|r| r.map(T::widen));
         let det = a * d - b * c;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > y)` is also true for NaN
         if !(det > 0.0) {
             return Err(Error::NotARotation { det });
         }

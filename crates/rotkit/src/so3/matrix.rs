@@ -1,5 +1,7 @@
 //! Rotation matrices, both ways.
 
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > y)` is deliberate: it is also true for NaN.
+
 use super::UnitQuaternion;
 use crate::{Error, Quaternion, Real, Result};
 

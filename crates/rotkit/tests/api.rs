@@ -1,0 +1,194 @@
+//! The Rust API as a Rust user meets it: the traits a value type should have, the
+//! constructors that cannot break the unit invariant, and the conversions of the
+//! optional features (`cargo test --all-features`). Expected values come from the
+//! notes with their errata, closed forms, or the other crate's own computation.
+
+use rotkit::error::SequenceError;
+use rotkit::{Error, EulerSeq, Quaternion, UnitComplex, UnitQuaternion};
+
+const SEQUENCES: [&str; 24] = [
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx",
+    "xzx", "yxy", "yzy", "zxz", "zyz",
+];
+
+fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
+    a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= tol)
+}
+
+#[test]
+fn euler_sequences_parse_and_print_back() {
+    for s in SEQUENCES {
+        let seq: EulerSeq = s.parse().unwrap();
+        assert_eq!(seq.to_string(), s);
+        assert_eq!(seq.is_intrinsic(), s.chars().all(|c| c.is_ascii_uppercase()));
+    }
+    assert!(matches!("XYZW".parse::<EulerSeq>(), Err(Error::BadSequence(SequenceError::Length(4)))));
+    assert!(matches!("xYz".parse::<EulerSeq>(), Err(Error::BadSequence(SequenceError::Letters))));
+    assert!(matches!("XXY".parse::<EulerSeq>(), Err(Error::BadSequence(SequenceError::Repeated))));
+}
+
+#[test]
+fn to_rotation_counts_its_angles() {
+    let seq: EulerSeq = "ZYX".parse().unwrap();
+    // The regression of the review: two angles panicked, a fourth was ignored.
+    assert!(matches!(seq.to_rotation(&[0.1, 0.2]), Err(Error::BadSequence(SequenceError::AngleCount { axes: 3, angles: 2 }))));
+    assert!(matches!(seq.to_rotation(&[0.1, 0.2, 0.3, 0.4]), Err(Error::BadSequence(SequenceError::AngleCount { axes: 3, angles: 4 }))));
+    assert!(matches!(seq.to_rotation(&[0.1, f64::NAN, 0.3]), Err(Error::NonFinite { .. })));
+    let two: EulerSeq = "XY".parse().unwrap();
+    assert!(UnitQuaternion::from_euler(two, [0.1, 0.2, 0.3]).is_err());
+    assert!(matches!(UnitQuaternion::<f64>::identity().to_euler(two), Err(Error::BadSequence(SequenceError::NotThreeAxes(2)))));
+}
+
+#[test]
+fn from_euler_reproduces_the_notes_and_round_trips_every_convention() {
+    // Errata §10: R_{z'y'x'}(68°, 122°, 248°) = 0.18071281 + 0.60670195i − 0.18071281j − 0.75272738k.
+    let d = |x: f64| x.to_radians();
+    let q = UnitQuaternion::from_euler("ZYX".parse().unwrap(), [d(68.0), d(122.0), d(248.0)]).unwrap();
+    let want = [0.18071281, 0.60670195, -0.18071281, -0.75272738];
+    assert!(q.to_wxyz().iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-8), "{q}");
+    for s in SEQUENCES {
+        let seq: EulerSeq = s.parse().unwrap();
+        let angles = if seq.is_proper() { [0.3, 1.1, -2.0] } else { [0.3, -0.4, 2.5] };
+        let back = UnitQuaternion::from_euler(seq, angles).unwrap().to_euler(seq).unwrap();
+        assert!(close(back, angles, 1e-14), "{s}: {back:?}");
+    }
+}
+
+#[test]
+fn constructors_keep_the_unit_invariant() {
+    // The regression of the review: an axis of length 2 gave a "unit" quaternion of norm 1.30.
+    let q = UnitQuaternion::from_axis_angle([0.0, 0.0, 2.0], 1.0_f64).unwrap();
+    assert!((q.quaternion().norm() - 1.0).abs() <= f64::EPSILON);
+    assert_eq!(q, UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap());
+    assert!(matches!(UnitQuaternion::from_axis_angle([0.0, 0.0, 0.0], 1.0_f64), Err(Error::ZeroNorm { .. })));
+    assert!(matches!(UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], f64::NAN), Err(Error::NonFinite { .. })));
+    assert!(matches!(UnitQuaternion::from_rotvec([0.0, f64::INFINITY, 0.0]), Err(Error::NonFinite { .. })));
+    assert!(matches!(UnitQuaternion::from_mrp([f64::NAN, 0.0, 0.0]), Err(Error::NonFinite { .. })));
+    assert!(matches!(UnitQuaternion::from_xyzw([0.0_f32; 4]), Err(Error::ZeroNorm { .. })));
+    let r = UnitQuaternion::from_wxyz([2.0, 0.0, 0.0, 0.0_f64]).unwrap();
+    assert_eq!(r, UnitQuaternion::identity());
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    match UnitQuaternion::<f64>::try_from_matrix(&reflection) {
+        Err(Error::NotARotation { det }) => assert_eq!(det, -1.0),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn unit_quaternions_have_the_traits_of_a_value_type() {
+    let id: UnitQuaternion<f64> = Default::default();
+    assert_eq!(id, UnitQuaternion::identity());
+    // The notes §11 #2: (2, −1, 2) turned 100° about z, then 35° about y.
+    let z = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 100f64.to_radians()).unwrap();
+    let y = UnitQuaternion::from_axis_angle([0.0, 1.0, 0.0], 35f64.to_radians()).unwrap();
+    let v = (y * z) * [2.0, -1.0, 2.0];
+    assert!(close(v, [1.66937164, 2.14326368, 1.27264257], 1e-8), "{v:?}");
+    let mut r = y;
+    r *= z;
+    assert_eq!(r, y * z);
+    assert_eq!(format!("{:.8}", y * z), "0.61303744 + 0.23035401i + 0.19328996j + 0.73058957k");
+    let q: Quaternion<f64> = r.into();
+    assert_eq!(UnitQuaternion::try_from(q).unwrap().angle_to(r), 0.0);
+    assert!(UnitQuaternion::try_from(Quaternion::<f64>::zero()).is_err());
+}
+
+#[test]
+fn unit_complex_numbers_have_the_traits_of_a_value_type() {
+    let id: UnitComplex<f64> = Default::default();
+    assert_eq!(id, UnitComplex::identity());
+    // The notes §5 with the errata: (−1.14 + 2.5i) turned 80° is −2.6599783 − 0.6885604i.
+    let r = UnitComplex::from_angle(80f64.to_radians());
+    let [x, y] = r * [-1.14, 2.5];
+    assert!((x + 2.6599783).abs() < 1e-7 && (y + 0.6885604).abs() < 1e-7);
+    let mut s = r;
+    s *= r;
+    assert!((s.angle() - 160f64.to_radians()).abs() < 1e-15);
+    assert_eq!(format!("{:.3}", UnitComplex::from_angle(-std::f64::consts::FRAC_PI_2)), "0.000 - 1.000i");
+}
+
+#[test]
+fn quaternions_compose_in_place() {
+    let mut p = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    p *= Quaternion::new(0.0, 5.0, 6.0, 0.0);
+    assert_eq!(p, Quaternion::new(-28.0, -19.0, 26.0, -3.0)); // the notes §7.2
+    p += Quaternion::one();
+    p /= 3.0;
+    assert_eq!(p, Quaternion::new(-9.0, -19.0 / 3.0, 26.0 / 3.0, -1.0));
+}
+
+#[cfg(feature = "serde")]
+#[test]
+fn serde_round_trips_and_checks_unit_types() {
+    let q = UnitQuaternion::from_axis_angle([1.0, 2.0, 3.0], 0.7_f64).unwrap();
+    let text = serde_json::to_string(&q).unwrap();
+    assert!(text.starts_with("{\"w\":"), "{text}");
+    assert_eq!(serde_json::from_str::<UnitQuaternion<f64>>(&text).unwrap(), q);
+    // Read back normalized; a zero quaternion is refused.
+    let two: UnitQuaternion<f64> = serde_json::from_str(r#"{"w":2.0,"x":0.0,"y":0.0,"z":0.0}"#).unwrap();
+    assert_eq!(two, UnitQuaternion::identity());
+    assert!(serde_json::from_str::<UnitQuaternion<f64>>(r#"{"w":0.0,"x":0.0,"y":0.0,"z":0.0}"#).is_err());
+    let seq: EulerSeq = "zyx".parse().unwrap();
+    assert_eq!(serde_json::to_string(&seq).unwrap(), "\"zyx\"");
+    assert_eq!(serde_json::from_str::<EulerSeq>("\"ZXZ\"").unwrap(), "ZXZ".parse().unwrap());
+    assert!(serde_json::from_str::<EulerSeq>("\"ZZX\"").is_err());
+    let z = UnitComplex::from_angle(0.4_f32);
+    assert_eq!(serde_json::from_str::<UnitComplex<f32>>(&serde_json::to_string(&z).unwrap()).unwrap(), z);
+}
+
+#[cfg(feature = "approx")]
+#[test]
+fn approx_compares_component_wise() {
+    use approx::{assert_abs_diff_eq, assert_relative_eq, assert_ulps_ne};
+    let a = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.5_f64).unwrap();
+    let b = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.5 + 1e-12).unwrap();
+    assert_relative_eq!(a, b, epsilon = 1e-11);
+    assert_abs_diff_eq!(a.quaternion(), b.quaternion(), epsilon = 1e-11);
+    assert_ulps_ne!(a, b);
+}
+
+#[cfg(feature = "mint")]
+#[test]
+fn mint_converts_both_ways() {
+    let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    let m: mint::Quaternion<f64> = q.into();
+    assert_eq!((m.s, m.v.x, m.v.y, m.v.z), (1.0, 2.0, 3.0, 4.0));
+    assert_eq!(Quaternion::from(m), q);
+    let u = UnitQuaternion::try_from(m).unwrap();
+    assert!((u.quaternion().norm() - 1.0).abs() <= f64::EPSILON);
+    assert!(UnitQuaternion::try_from(mint::Quaternion { v: mint::Vector3 { x: 0.0, y: 0.0, z: 0.0 }, s: 0.0 }).is_err());
+}
+
+#[cfg(feature = "nalgebra")]
+#[test]
+fn nalgebra_converts_both_ways_and_agrees() {
+    use nalgebra::{Unit, Vector3};
+    let n = nalgebra::UnitQuaternion::from_axis_angle(&Unit::new_normalize(Vector3::new(1.0, -2.0, 0.5)), 1.3);
+    let r: UnitQuaternion<f64> = n.into();
+    // nalgebra's own rotation of a vector is the oracle.
+    let v = [0.3, 4.0, -1.0];
+    let want = n * Vector3::new(v[0], v[1], v[2]);
+    assert!(close(r * v, [want.x, want.y, want.z], 1e-14));
+    let back: nalgebra::UnitQuaternion<f64> = r.into();
+    assert_eq!(back, n);
+    let q: nalgebra::Quaternion<f64> = Quaternion::new(1.0, 2.0, 3.0, 4.0).into();
+    assert_eq!((q.w, q.i, q.j, q.k), (1.0, 2.0, 3.0, 4.0));
+    let z = nalgebra::UnitComplex::new(0.7);
+    let u: UnitComplex<f64> = z.into();
+    assert!((u.angle() - 0.7).abs() < 1e-15);
+    assert_eq!(nalgebra::UnitComplex::from(u), z);
+}
+
+#[cfg(feature = "glam")]
+#[test]
+fn glam_converts_both_ways_and_agrees() {
+    let g = glam::DQuat::from_axis_angle(glam::DVec3::new(0.0, 0.6, 0.8), 2.0);
+    let r = UnitQuaternion::try_from(g).unwrap();
+    let want = g * glam::DVec3::new(1.0, 2.0, 3.0);
+    assert!(close(r * [1.0, 2.0, 3.0], [want.x, want.y, want.z], 1e-14));
+    assert_eq!(glam::DQuat::from(r), g);
+    let f = glam::Quat::from_xyzw(0.0, 0.0, 0.0, 2.0);
+    assert_eq!(UnitQuaternion::<f32>::try_from(f).unwrap(), UnitQuaternion::identity());
+    assert!(UnitQuaternion::<f32>::try_from(glam::Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)).is_err());
+    let q: Quaternion<f32> = glam::Quat::from_xyzw(1.0, 2.0, 3.0, 4.0).into();
+    assert_eq!(q.to_wxyz(), [4.0, 1.0, 2.0, 3.0]);
+}
