@@ -388,14 +388,22 @@ pub fn check_davenport<T: F>(data: &[u8]) {
 /// the matrix, Euler angles, slerp, powers, rotation vectors) gives, on the portable
 /// backend and on the CPU's SIMD one, the same bits as the scalar method applied to
 /// each row, `apply` and `from_rotvec` erring at the same first row.
+/// `rows` repeated to `n` rows.
+fn tiled<R: Copy>(rows: Vec<R>, n: usize) -> Vec<R> {
+    (0..n).map(|i| rows[i % rows.len()]).collect()
+}
+
 pub fn check_batch<T: F>(data: &[u8]) {
     use rotkit::batch::dispatch::{set_backend, Backend};
     use rotkit::batch::so3;
     let mut r = Reader::new(data);
-    let n = 1 + (r.byte() % 11) as usize;
-    let raw: Vec<[T; 4]> = (0..n).map(|_| arr(&mut r)).collect();
-    let vs: Vec<[T; 3]> = (0..n).map(|_| arr(&mut r)).collect();
-    let t: Vec<T> = (0..n).map(|_| T::read(&mut r)).collect();
+    let n0 = 1 + (r.byte() % 11) as usize;
+    // Half the inputs repeat their rows to 37 more: a whole group of the staged kernels
+    // (8 vectors of 4 rows, `dispatch::GROUP`) and then a tail.
+    let n = if r.byte() % 2 == 1 { n0 + 37 } else { n0 };
+    let raw: Vec<[T; 4]> = tiled((0..n0).map(|_| arr(&mut r)).collect(), n);
+    let vs: Vec<[T; 3]> = tiled((0..n0).map(|_| arr(&mut r)).collect(), n);
+    let t: Vec<T> = tiled((0..n0).map(|_| T::read(&mut r)).collect(), n);
     let si = (r.byte() % 24) as usize;
     let s = if si < 12 { SEQS[si].to_string() } else { SEQS[si - 12].to_lowercase() };
     let seq = EulerSeq::parse(&s).expect("a valid sequence");

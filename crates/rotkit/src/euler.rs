@@ -11,7 +11,7 @@
 //! angles conversion: a direct, general and computationally efficient method",
 //! PLoS ONE 17(11), 2022: the middle angle from `atan2` of two hypotenuses, never
 //! `asin`/`acos`, so it stays accurate at the lock. rotkit arranges it so that one
-//! formula ([`euler_angles`] and [`angles_from_abcd`]) serves a single rotation and the
+//! formula (`euler_angles` and `angles_from_abcd`) serves a single rotation and the
 //! vectorized batch kernel, with `crate::lanes::atan2` (0.7 ulp, no libm call):
 //! - the half-angle sum and difference of the outer angles are one `atan2` each, of
 //!   the products `(a + ib)(c ∓ id)` in Kahan's FMA forms, which puts them in (−π, π]
@@ -168,9 +168,8 @@ impl EulerSeq {
     pub(crate) fn rotation_of<T: Real>(&self, angles: &[T]) -> UnitQuaternion<T> {
         let mut q = Quaternion::<f64>::one();
         for (n, &angle) in angles.iter().enumerate().take(self.len) {
-            let e = elementary(self.axes[n], angle.widen());
             // Intrinsic: each turn is about the moving axes, so it multiplies on the right.
-            q = if self.intrinsic { q * e } else { e * q };
+            q = times_elementary(q, self.axes[n], angle.widen(), self.intrinsic);
         }
         UnitQuaternion::new_unchecked(Quaternion::narrowed(q))
     }
@@ -251,7 +250,10 @@ struct One {
 impl ForSeq for One {
     type Out = ([f64; 3], bool);
     fn run<const I: usize, const J: usize, const SYM: bool, const EXT: bool>(self) -> ([f64; 3], bool) {
-        euler_angles::<f64, I, J, SYM, EXT>(self.q, &self.plan)
+        crate::lanes::fused(
+            #[inline(always)]
+            || euler_angles::<f64, I, J, SYM, EXT>(self.q, &self.plan),
+        )
     }
 }
 
@@ -343,13 +345,25 @@ fn sum_prod<L: Lane>(a: L, b: L, c: L, d: L) -> L {
     a.mul_add(b, w) + e
 }
 
-/// The elementary rotation by `angle` about axis `axis` (0 = x, 1 = y, 2 = z), in f64.
+/// `q e` (`right`) or `e q`, `e = cos(angle/2) + sin(angle/2) e_k` the elementary
+/// rotation about axis `k` (0 = x, 1 = y, 2 = z): the Hamilton product with the zero
+/// terms of `e` left out. With `(i, j)` the axes after `k` in cyclic order and
+/// `σ = ±1` for right or left, `v × e_k = (v_j, −v_i)` in `(i, j)` gives
+/// `w' = c w − s v_k`, `v'_k = c v_k + s w`, `v'_i = c v_i + σ s v_j`,
+/// `v'_j = c v_j − σ s v_i`: two products per component where the general product has
+/// four, and plain ones (a fused multiply-add is a libm call on the default x86-64
+/// target, and from_euler has no lane kernel).
 #[inline(always)]
-fn elementary(axis: usize, angle: f64) -> Quaternion<f64> {
+fn times_elementary(q: Quaternion<f64>, k: usize, angle: f64, right: bool) -> Quaternion<f64> {
     let (s, c) = (angle * 0.5).sin_cos();
-    let mut v = [0.0; 3];
-    v[axis] = s;
-    Quaternion::from_scalar_vector(c, v)
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let v = [q.x, q.y, q.z];
+    let sigma_s = if right { s } else { -s };
+    let mut out = [0.0; 3];
+    out[k] = c * v[k] + s * q.w;
+    out[i] = c * v[i] + sigma_s * v[j];
+    out[j] = c * v[j] - sigma_s * v[i];
+    Quaternion::from_scalar_vector(c * q.w - s * v[k], out)
 }
 
 /// Bernardes & Viollet's permuted components `(a, b, c, d)` of the rotation `q` for the
@@ -379,6 +393,48 @@ pub(crate) fn euler_angles<L: Lane, const I: usize, const J: usize, const SYM: b
     let ([a, b, c, d], negate_last) = permuted::<L, I, J, SYM>(q);
     let mid = if SYM { Middle::Plain } else { Middle::LessHalfPi };
     angles_from_abcd::<L, EXT>(a, b, c, d, negate_last, mid, p)
+}
+
+/// [`euler_angles`] of `G` vectors of rotations at once, in three passes: the `atan2`
+/// arguments of all, then each of the three `atan2`s of all, then the angles. The
+/// operations and so the bits of each lane are those of [`euler_angles`]; the order is
+/// for the processor. Written as one pass, each vector's chain (a square root, then a
+/// division and a polynomial of a dozen dependent steps per `atan2`) is longer than the
+/// out-of-order window can see past, and the kernel waits on it; in passes, consecutive
+/// `atan2`s are independent and overlap (as_euler ZYX, one thread, in cache: 21 →
+/// 13 ns per rotation; the hand-written kernel this replaced took 12).
+#[cfg(feature = "std")]
+#[inline(always)]
+pub(crate) fn euler_angles_staged<L: Lane, const I: usize, const J: usize, const SYM: bool, const EXT: bool, const G: usize>(
+    q: &[Quaternion<L>; G],
+    p: &EulerPlan,
+    out: &mut [[L; 3]; G],
+) -> L::Mask {
+    let mid = if SYM { Middle::Plain } else { Middle::LessHalfPi };
+    let ([a, b, c, d], negate_last) = permuted::<L, I, J, SYM>(q[0]);
+    let mut args = [atan2_args(a, b, c, d, p); G];
+    for j in 1..G {
+        let ([a, b, c, d], _) = permuted::<L, I, J, SYM>(q[j]);
+        args[j] = atan2_args(a, b, c, d, p);
+    }
+    let zero = a.splat(0.0);
+    let mut t = [[zero; 3]; G];
+    for j in 0..G {
+        t[j][0] = middle_atan2(&args[j], mid);
+    }
+    for j in 0..G {
+        t[j][1] = atan2(args[j].y1, args[j].x1);
+    }
+    for j in 0..G {
+        t[j][2] = atan2(args[j].y2, args[j].x2);
+    }
+    let mut flag = zero.none();
+    for j in 0..G {
+        let (angles, locked) = finish::<L, EXT>(&args[j], t[j], negate_last, mid, p);
+        out[j] = angles;
+        flag = flag | locked;
+    }
+    flag
 }
 
 /// How [`angles_from_abcd`] forms the middle angle from its `atan2` in [0, π].
@@ -559,7 +615,7 @@ pub fn davenport_frame<T: Real, const N: usize>(axes: &[[T; 3]; N]) -> Result<[[
 
 /// The Davenport angles of a rotation about unit `axes` (consecutive ones orthogonal):
 /// Bernardes & Viollet's general method, with `λ` the angle from the first to the last
-/// axis, through the same [`angles_from_abcd`] as the Euler sequences.
+/// axis, through the same step (`angles_from_abcd`) as the Euler sequences.
 pub fn rotation_to_davenport<T: Real>(r: UnitQuaternion<T>, axes: &[[T; 3]; 3], intrinsic: bool) -> ([T; 3], bool) {
     let axes = axes.map(|a| a.map(T::widen));
     let (n1, mut n2, n3) = if intrinsic { (axes[2], axes[1], axes[0]) } else { (axes[0], axes[1], axes[2]) };

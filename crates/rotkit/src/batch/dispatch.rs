@@ -15,9 +15,9 @@
 //!
 //! # One formula, the same bits
 //!
-//! A kernel is a [`Kernel`]: a formula generic over [`Lane`], written once in the core.
+//! A kernel is a `Kernel`: a formula generic over [`Lane`], written once in the core.
 //! The portable backend calls it with `f64`, one row at a time; the SIMD backends call
-//! it with [`F64s`] of the CPU's instruction set, a block of rows at a time (the rows are
+//! it with `F64s`, the vector lanes of the CPU's instruction set, a block of rows at a time (the rows are
 //! transposed into one vector per component). Every lane operation rounds as its scalar
 //! one does ([`crate::lanes`]), so each row's result has the same bits on every backend,
 //! and the same bits as the scalar API, which calls the formula with `f64` too.
@@ -27,7 +27,7 @@
 //! its first row, so that every row of a call takes the same code.
 //!
 //! No module here depends on the kernels of `batch/so3.rs` and the rest: they call
-//! [`run`], which calls back into their formula.
+//! `run`, which calls back into their formula.
 //!
 //! # Writing a lane formula
 //!
@@ -155,9 +155,29 @@ pub(crate) trait Kernel<const A: usize, const B: usize, const C: usize, const D:
     /// the short formulas that are bound by the latency of their chains, and cost the long
     /// ones spills (chosen per kernel by measurement).
     const UNROLL: usize = 1;
+    /// Whether the SIMD loop calls [`eval_group`](Kernel::eval_group), on [`GROUP`]
+    /// vectors at a time, rather than [`eval`](Kernel::eval) on one.
+    const STAGED: bool = false;
     /// The formula, lane by lane.
     fn eval<L: Lane>(&self, a: [L; A], b: [L; B], c: [L; C]) -> ([L; D], L::Mask);
+    /// [`eval`](Kernel::eval) of [`GROUP`] vectors, for a kernel that orders the same
+    /// operations differently over a group (in passes, so that the long chains of
+    /// different vectors overlap); each lane's bits must be those of `eval`.
+    #[inline(always)]
+    fn eval_group<L: Lane>(&self, a: &[[L; A]; GROUP], b: &[[L; B]; GROUP], c: &[[L; C]; GROUP], out: &mut [[L; D]; GROUP]) -> L::Mask {
+        let (y, mut flag) = self.eval(a[0], b[0], c[0]);
+        out[0] = y;
+        for j in 1..GROUP {
+            let (y, m) = self.eval(a[j], b[j], c[j]);
+            out[j] = y;
+            flag = flag | m;
+        }
+        flag
+    }
 }
+
+/// Vectors per call of [`Kernel::eval_group`].
+pub(crate) const GROUP: usize = 8;
 
 /// An input of [`run`]: one row per output row, or one row for all of them.
 #[derive(Clone, Copy, Debug)]
@@ -214,9 +234,7 @@ pub(crate) fn run<T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: us
     out: &mut [[T; D]],
 ) -> bool {
     let n = out.len();
-    for arg_len in [len_of(&a), len_of(&b), len_of(&c)].into_iter().flatten() {
-        assert!(arg_len >= n, "dispatch::run: an input has {arg_len} rows for {n} outputs");
-    }
+    assert!(covers(&a, n) && covers(&b, n) && covers(&c, n), "dispatch::run: an input has fewer rows than the {n} outputs");
     match backend() {
         #[cfg(target_arch = "x86_64")]
         Backend::Avx2Fma => {
@@ -236,10 +254,12 @@ pub(crate) fn run<T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: us
     }
 }
 
-fn len_of<R>(a: &Arg<'_, R>) -> Option<usize> {
+/// Whether `a` has a row for each of `n` outputs.
+#[inline(always)]
+fn covers<R>(a: &Arg<'_, R>, n: usize) -> bool {
     match a {
-        Arg::Each(s) => Some(s.len()),
-        Arg::All(_) => None,
+        Arg::Each(s) => s.len() >= n,
+        Arg::All(_) => true,
     }
 }
 
@@ -297,18 +317,29 @@ impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usiz
     fn call(self) -> bool {
         let Block { s, k, a, b, c, out } = self;
         let lanes = S::ROWS;
+        let n = out.len();
+        if n < lanes {
+            return Block { s, k, a, b, c, out }.short();
+        }
         // Each input as rows to read from and a step: its own rows (step 1), or a block of
         // copies of its one row (step 0), so the loop has no branch on broadcasting.
         let (ba, bb, bc) = (copies(&a), copies(&b), copies(&c));
         let (ra, sa) = source(&a, &ba);
         let (rb, sb) = source(&b, &bb);
         let (rc, sc) = source(&c, &bc);
-        let n = out.len();
         let step = lanes * K::UNROLL;
         let full = n - n % step;
         let zero = F64s(s, s.splat_f64s(0.0));
         let mut flag = zero.none();
         let mut i = 0;
+        let mut staged_flag = false;
+        if K::STAGED {
+            let groups = n / (lanes * GROUP) * (lanes * GROUP);
+            // Its own function (pulp's `vectorize` of it), so that its code does not
+            // depend on what the rest of this one holds (it did, by 15 %).
+            staged_flag = s.vectorize(Staged(Block { s, k, a, b, c, out: &mut out[..groups] }));
+            i = groups;
+        }
         while i < full {
             // `UNROLL` blocks per step: independent chains in flight for the formulas
             // bound by their latency (written out: a loop here would be a closure).
@@ -325,26 +356,112 @@ impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usiz
             }
             i += step;
         }
-        while i < n {
-            let len = lanes.min(n - i);
-            if len == lanes {
-                let (y, m) =
-                    k.eval(s.load(&ra[i * sa..i * sa + lanes]), s.load(&rb[i * sb..i * sb + lanes]), s.load(&rc[i * sc..i * sc + lanes]));
-                s.store(y, &mut out[i..i + lanes]);
-                flag = flag | m;
-            } else {
-                // The tail, padded with copies of its first row: its flags are that row's.
-                let (pa, pb, pc) = (pad(&a, i, n), pad(&b, i, n), pad(&c, i, n));
-                let (y, m) = k.eval(s.load(&pa[..lanes]), s.load(&pb[..lanes]), s.load(&pc[..lanes]));
-                let mut tmp = [[T::zero(); D]; 8];
-                s.store(y, &mut tmp[..lanes]);
-                out[i..].copy_from_slice(&tmp[..len]);
-                flag = flag | m;
+        while i + lanes <= n {
+            let (y, m) = k.eval(s.load(rows(ra, i * sa, lanes)), s.load(rows(rb, i * sb, lanes)), s.load(rows(rc, i * sc, lanes)));
+            s.store(y, &mut out[i..i + lanes]);
+            flag = flag | m;
+            i += lanes;
+        }
+        let tail = Block { s, k, a: a.at(i, n - i), b: b.at(i, n - i), c: c.at(i, n - i), out: &mut out[i..] }.short();
+        flag.any() | staged_flag | tail
+    }
+}
+
+/// The loop of a [`Kernel::STAGED`] kernel over the rows of a [`Block`], whole groups
+/// of [`GROUP`] vectors.
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+struct Staged<X>(X);
+
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usize, const C: usize, const D: usize> pulp::NullaryFnOnce
+    for Staged<Block<'_, '_, S, T, K, A, B, C, D>>
+{
+    type Output = bool;
+
+    #[inline(always)]
+    fn call(self) -> bool {
+        let Block { s, k, a, b, c, out } = self.0;
+        let (ba, bb, bc) = (copies(&a), copies(&b), copies(&c));
+        let ((ra, sa), (rb, sb), (rc, sc)) = (source(&a, &ba), source(&b, &bb), source(&c, &bc));
+        let (lanes, n) = (S::ROWS, out.len());
+        let step = lanes * GROUP;
+        let zero = F64s(s, s.splat_f64s(0.0));
+        let mut flag = zero.none();
+        let (mut ia, mut ib, mut ic, mut y) = ([[zero; A]; GROUP], [[zero; B]; GROUP], [[zero; C]; GROUP], [[zero; D]; GROUP]);
+        let mut i = 0;
+        while i + step <= n {
+            for j in 0..GROUP {
+                let r = i + j * lanes;
+                ia[j] = s.load(rows(ra, r * sa, lanes));
+                ib[j] = s.load(rows(rb, r * sb, lanes));
+                ic[j] = s.load(rows(rc, r * sc, lanes));
             }
-            i += len;
+            flag = flag | k.eval_group(&ia, &ib, &ic, &mut y);
+            for (j, y) in y.iter().enumerate() {
+                let r = i + j * lanes;
+                s.store(*y, &mut out[r..r + lanes]);
+            }
+            i += step;
         }
         flag.any()
     }
+}
+
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+impl<S: Vector, T: Storage, K: Kernel<A, B, C, D>, const A: usize, const B: usize, const C: usize, const D: usize>
+    Block<'_, '_, S, T, K, A, B, C, D>
+{
+    /// Fewer rows than a vector holds (a single rotation, or the last rows of a batch)
+    /// as one vector: a single row splatted component by component, or the rows padded
+    /// with copies of the first (whose flags are that row's) through a buffer. (A wide
+    /// load of narrow stores stalls, which only a single call would notice.) No loop
+    /// here: one around the formula made the compiler keep the Euler kernel's main
+    /// loop worse.
+    #[inline(always)]
+    fn short(self) -> bool {
+        let Block { s, k, a, b, c, out } = self;
+        let (lanes, len) = (S::ROWS, out.len());
+        if len == 0 {
+            return false;
+        }
+        if len == 1 {
+            let (y, m) = k.eval(splat_row(s, a.row(0)), splat_row(s, b.row(0)), splat_row(s, c.row(0)));
+            for (o, v) in out[0].iter_mut().zip(y) {
+                *o = T::narrow(pulp::bytemuck::cast_slice::<S::f64s, f64>(core::slice::from_ref(&v.1))[0]);
+            }
+            return m.any();
+        }
+        let (pa, pb, pc) = (padded(&a, len), padded(&b, len), padded(&c, len));
+        let (y, m) = k.eval(s.load(&pa[..lanes]), s.load(&pb[..lanes]), s.load(&pc[..lanes]));
+        let mut rows = [[T::zero(); D]; 8];
+        s.store(y, &mut rows[..lanes]);
+        for (o, r) in out.iter_mut().zip(&rows) {
+            *o = *r;
+        }
+        m.any()
+    }
+}
+
+/// The first `len` rows of `arg` (at most 8), then copies of its first row.
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+#[inline(always)]
+fn padded<T: Storage, const K: usize>(arg: &Arg<'_, [T; K]>, len: usize) -> [[T; K]; 8] {
+    let mut rows = [arg.row(0); 8];
+    for (j, r) in rows.iter_mut().enumerate().take(len).skip(1) {
+        *r = arg.row(j);
+    }
+    rows
+}
+
+/// The row `r` in every lane, one vector per component.
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+#[inline(always)]
+fn splat_row<S: Vector, T: Storage, const K: usize>(s: S, r: [T; K]) -> [F64s<S>; K] {
+    let mut v = [F64s(s, s.splat_f64s(0.0)); K];
+    for (v, x) in v.iter_mut().zip(r) {
+        v.1 = s.splat_f64s(x.widen());
+    }
+    v
 }
 
 /// A block of copies of a broadcast input's row (unused for one with its own rows).
@@ -376,12 +493,6 @@ fn source<'s, T: Storage, const K: usize>(arg: &Arg<'s, [T; K]>, copies: &'s [[T
         Arg::Each(rows) => (rows, 1),
         Arg::All(_) => (&copies[..], 0),
     }
-}
-
-#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-#[inline(always)]
-fn pad<T: Storage, const K: usize>(arg: &Arg<'_, [T; K]>, full: usize, n: usize) -> [[T; K]; 8] {
-    core::array::from_fn(|j| arg.row(full + if full + j < n { j } else { 0 }))
 }
 
 /// The component `c` of `rows` as an array of f64, one per row.

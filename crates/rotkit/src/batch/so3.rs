@@ -2,13 +2,13 @@
 //! last, scipy's order) per row. Matrices are row-major `[T; 9]`.
 //!
 //! Each kernel is the core's formula for one rotation, the same function the scalar
-//! API calls ([`UnitQuaternion`](crate::UnitQuaternion)'s methods): rows widened to f64
+//! API calls ([`UnitQuaternion`]'s methods): rows widened to f64
 //! where read and rounded once where written ([`Real::widen`]). The hot ones are
-//! [`Kernel`]s that run on the SIMD backend ([`super::dispatch`]); the rest loop over
+//! kernels (`dispatch::Kernel`) that run on the SIMD backend ([`super::dispatch`]); the rest loop over
 //! the scalar method. Either way a row's result has the same bits as the scalar method
 //! applied to it, on every backend (`tests/backends.rs`).
 
-use super::dispatch::{self, Arg, Kernel, Storage};
+use super::dispatch::{self, Arg, Kernel, Storage, GROUP};
 use super::{chunks_at, find_first, lanes, map, none, try_map, zip_map};
 use crate::euler::{self, EulerPlan, ForSeq};
 use crate::lanes::Lane;
@@ -308,7 +308,7 @@ pub fn from_rotvec<T: Storage>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail>
             let x = &v[s + k];
             if not_finite(x) {
                 bad.store(true, Ordering::Relaxed);
-            } else if crate::so3::rotvec::from_rotvec_series(x.map(T::widen)).1 {
+            } else if crate::so3::rotvec::outside_rotvec_series(x.map(T::widen)) {
                 *slot = UnitQuaternion::exp_rotvec(*x).to_xyzw();
             }
         }
@@ -361,6 +361,15 @@ impl<const I: usize, const J: usize, const SYM: bool, const EXT: bool> Kernel<4,
     #[inline(always)]
     fn eval<L: Lane>(&self, q: [L; 4], _: [L; 0], _: [L; 0]) -> ([L; 3], L::Mask) {
         euler::euler_angles::<L, I, J, SYM, EXT>(xyzw(q), &self.0)
+    }
+    const STAGED: bool = true;
+    #[inline(always)]
+    fn eval_group<L: Lane>(&self, q: &[[L; 4]; GROUP], _: &[[L; 0]; GROUP], _: &[[L; 0]; GROUP], out: &mut [[L; 3]; GROUP]) -> L::Mask {
+        let mut qs = [xyzw(q[0]); GROUP];
+        for j in 1..GROUP {
+            qs[j] = xyzw(q[j]);
+        }
+        euler::euler_angles_staged::<L, I, J, SYM, EXT, GROUP>(&qs, &self.0, out)
     }
 }
 

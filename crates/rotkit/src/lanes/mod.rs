@@ -44,6 +44,39 @@ pub(crate) use series::PI2;
 
 use core::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Sub};
 
+/// Runs `f`, a formula of the scalar API, with [`Lane::mul_add`] as the CPU's FMA
+/// instruction where it has one.
+///
+/// The default x86-64 target does not assume FMA, so there `f64::mul_add` is a call to
+/// libm's `fma` (26 of them in one compensated product). With `std` on x86-64, `f` is
+/// instead inlined into a copy compiled for FMA when the CPU reports it (a cached
+/// check). Both are the same exactly rounded operation: the bits do not change, only
+/// the time. Measured on the 2-core EPYC (Zen 1) of docs/benchmarks.md, ns per call
+/// before → after: `a * b` 115 → 36, `q * v` 48 → 29, `slerp` 390 → 128, `to_euler`
+/// 170 → 50, `from_rotvec` 69 → 35, `Quaternion * Quaternion` 37 → 8.
+///
+/// The closure must be `#[inline(always)]`: a closure that is not inlined keeps its
+/// libm calls.
+#[inline(always)]
+pub fn fused<R>(f: impl FnOnce() -> R) -> R {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "fma")))]
+    if std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: `with_fma` needs only the FMA instructions, which the CPU has (checked
+        // on the line above).
+        return unsafe { with_fma(f) };
+    }
+    f()
+}
+
+/// `f()` compiled with FMA enabled: `f` is inlined here, so its `mul_add`s become
+/// `vfmadd` instructions.
+#[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "fma")]
+#[inline]
+fn with_fma<R>(f: impl FnOnce() -> R) -> R {
+    f()
+}
+
 /// A per-lane boolean: `bool` for one value, a bit mask for a vector.
 pub trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + BitXor<Output = Self> + Not<Output = Self> {
     /// True if any lane is true.
@@ -189,6 +222,12 @@ macro_rules! scalar_lane {
             #[inline(always)]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
+            }
+            #[inline(always)]
+            fn neg_if(self, m: bool) -> Self {
+                // The sign bit flipped by an xor, not a branch: the mask of a sign test
+                // (`canonical`) is a coin toss, which a branch mispredicts half the time.
+                <$t>::from_bits(self.to_bits() ^ ((m as u64) << 63))
             }
         }
     };

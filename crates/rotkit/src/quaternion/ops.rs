@@ -28,7 +28,10 @@ impl<T: Real> Mul for Quaternion<T> {
     /// ```
     #[inline(always)]
     fn mul(self, q: Self) -> Self {
-        Self::narrowed(crate::so3::formulas::hamilton(self.wide(), q.wide()))
+        crate::lanes::fused(
+            #[inline(always)]
+            || Self::narrowed(crate::so3::formulas::hamilton(self.wide(), q.wide())),
+        )
     }
 }
 

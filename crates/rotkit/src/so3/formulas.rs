@@ -70,10 +70,15 @@ pub fn read_stored<T: Real, L: Lane>(q: Quaternion<L>) -> Quaternion<L> {
 /// positive (scipy's `as_quat(canonical=True)`). Sign flips only: exact.
 #[inline(always)]
 pub fn canonical<L: Lane>(q: Quaternion<L>) -> Quaternion<L> {
+    q.neg_if(canonical_flip(q))
+}
+
+/// The lanes where [`canonical`] negates `q`.
+#[inline(always)]
+pub fn canonical_flip<L: Lane>(q: Quaternion<L>) -> L::Mask {
     let zero = q.w.splat(0.0);
     let (w0, x0, y0) = (q.w.eq(zero), q.x.eq(zero), q.y.eq(zero));
-    let flip = (!w0 & q.w.lt(zero)) | (w0 & !x0 & q.x.lt(zero)) | (w0 & x0 & !y0 & q.y.lt(zero)) | (w0 & x0 & y0 & q.z.lt(zero));
-    q.neg_if(flip)
+    (!w0 & q.w.lt(zero)) | (w0 & !x0 & q.x.lt(zero)) | (w0 & x0 & !y0 & q.y.lt(zero)) | (w0 & x0 & y0 & q.z.lt(zero))
 }
 
 /// `x₀y₀ + x₁y₁ + x₂y₂ + x₃y₃` as an unevaluated sum `hi + lo`: two fused pairs

@@ -35,7 +35,7 @@ pub(crate) fn pow_series<L: Lane>(q: Quaternion<L>, t: L) -> (Quaternion<L>, L::
 /// `q^t` in f64 for any finite `t`: [`pow_series`] where it applies, else libm's
 /// `atan2`, `sin` and `cos` (`sin(tθ/2)/sin(θ/2) = t·sinc(tθ/2)/sinc(θ/2)`: finite and
 /// exact as θ → 0).
-#[inline]
+#[inline(always)]
 pub(crate) fn pow_arc_f64(q: Quaternion<f64>, t: f64) -> Quaternion<f64> {
     let (p, outside) = pow_series(q, t);
     if !outside {
@@ -66,7 +66,7 @@ pub(crate) fn slerp_series<L: Lane>(p: Quaternion<L>, q: Quaternion<L>, t: L) ->
 }
 
 /// [`slerp_series`] in f64 for any finite `t`, libm's power where the series' mask is set.
-#[inline]
+#[inline(always)]
 pub(crate) fn slerp_f64(p: Quaternion<f64>, q: Quaternion<f64>, t: f64) -> Quaternion<f64> {
     let (r, outside) = slerp_series(p, q, t);
     if !outside {
@@ -112,7 +112,10 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn angle_to(self, other: Self) -> T {
         let (p, q) = (read_stored::<T, f64>(self.0.wide()), read_stored::<T, f64>(other.0.wide()));
-        let r = compose_compensated(p.conj_lanes(), q);
+        let r = crate::lanes::fused(
+            #[inline(always)]
+            || compose_compensated(p.conj_lanes(), q),
+        );
         T::narrow(2.0 * norm3(r.x, r.y, r.z).atan2(r.w.abs()))
     }
 
@@ -128,7 +131,10 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn powf(self, t: T) -> Self {
         let q = read_stored::<T, f64>(self.canonical().0.wide());
-        Self::new_unchecked(Quaternion::narrowed(pow_arc_f64(q, t.widen())))
+        Self::new_unchecked(Quaternion::narrowed(crate::lanes::fused(
+            #[inline(always)]
+            || pow_arc_f64(q, t.widen()),
+        )))
     }
 
     /// Spherical linear interpolation along the shorter arc: `t = 0` gives `self`,
@@ -145,7 +151,10 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline(always)]
     pub fn slerp(self, other: Self, t: T) -> Self {
         let (p, q) = (read_stored::<T, f64>(self.0.wide()), read_stored::<T, f64>(other.0.wide()));
-        Self::new_unchecked(Quaternion::narrowed(slerp_f64(p, q, t.widen())))
+        Self::new_unchecked(Quaternion::narrowed(crate::lanes::fused(
+            #[inline(always)]
+            || slerp_f64(p, q, t.widen()),
+        )))
     }
 
     /// Normalized linear interpolation along the shorter arc. Cheaper than slerp,

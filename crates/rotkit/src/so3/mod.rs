@@ -208,7 +208,10 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline(always)]
     pub fn rotate(self, v: [T; 3]) -> [T; 3] {
-        formulas::rotate_stored::<T, f64>(self.0.wide(), v.map(T::widen)).map(T::narrow)
+        crate::lanes::fused(
+            #[inline(always)]
+            || formulas::rotate_stored::<T, f64>(self.0.wide(), v.map(T::widen)).map(T::narrow),
+        )
     }
 
     /// `q* v q`, the vector turned by the inverse rotation: turned by `−q*`, the same
@@ -217,7 +220,10 @@ impl<T: Real> UnitQuaternion<T> {
     pub fn inverse_rotate(self, v: [T; 3]) -> [T; 3] {
         let mut q = self.0.wide();
         q.w = -q.w;
-        formulas::rotate_stored::<T, f64>(q, v.map(T::widen)).map(T::narrow)
+        crate::lanes::fused(
+            #[inline(always)]
+            || formulas::rotate_stored::<T, f64>(q, v.map(T::widen)).map(T::narrow),
+        )
     }
 }
 
@@ -238,7 +244,10 @@ impl<T: Real> Mul for UnitQuaternion<T> {
     /// for the operands' norms (`formulas::mul_near_unit`), rounded once.
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
-        Self(Quaternion::narrowed(formulas::compose_stored::<T, f64>(self.0.wide(), rhs.0.wide())))
+        crate::lanes::fused(
+            #[inline(always)]
+            || Self(Quaternion::narrowed(formulas::compose_stored::<T, f64>(self.0.wide(), rhs.0.wide()))),
+        )
     }
 }
 

@@ -36,17 +36,30 @@ pub(crate) fn from_rotvec_series<L: Lane>(v: [L; 3]) -> (Quaternion<L>, L::Mask)
     let (s_hi, s_lo, c) = half_angle_sincos(w, w_lo);
     // v (s_hi + s_lo), rounded once by the FMA.
     let q = Quaternion { w: c, x: x.mul_add(s_hi, x * s_lo), y: y.mul_add(s_hi, y * s_lo), z: z.mul_add(s_hi, z * s_lo) };
-    (q, !w.le(x.splat(crate::lanes::PI2)))
+    (q, outside_series(w))
+}
+
+/// Whether `v` is outside the domain of [`from_rotvec_series`] (θ > π, or not finite),
+/// by the same test on the same `|v|²`, without the series.
+#[inline(always)]
+pub(crate) fn outside_rotvec_series<L: Lane>(v: [L; 3]) -> L::Mask {
+    let [x, y, z] = v;
+    outside_series((x * x + y * y) + z * z)
+}
+
+/// The domain test of [`from_rotvec_series`] on `w = |v|²`: `w > π²`, or NaN.
+#[inline(always)]
+fn outside_series<L: Lane>(w: L) -> L::Mask {
+    !w.le(w.splat(crate::lanes::PI2))
 }
 
 /// The unit quaternion of a finite rotation vector, in f64: [`from_rotvec_series`]
 /// within θ ≤ π, where nearly every rotation vector lies; beyond it libm's `sin` and
 /// `cos`, which reduce the angle modulo 2π.
-#[inline]
+#[inline(always)]
 pub(crate) fn from_rotvec_f64(v: [f64; 3]) -> Quaternion<f64> {
-    let (q, outside) = from_rotvec_series(v);
-    if !outside {
-        return q;
+    if !outside_rotvec_series(v) {
+        return from_rotvec_series(v).0;
     }
     let theta = norm3(v[0], v[1], v[2]);
     // Past ~1/MIN_POSITIVE, sin(θ/2)/θ is subnormal and the products lose their
@@ -96,7 +109,10 @@ impl<T: Real> UnitQuaternion<T> {
     /// [`from_rotvec`](Self::from_rotvec) of a vector known to be finite.
     #[inline(always)]
     pub(crate) fn exp_rotvec(v: [T; 3]) -> Self {
-        Self::new_unchecked(Quaternion::narrowed(from_rotvec_f64(v.map(T::widen))))
+        Self::new_unchecked(Quaternion::narrowed(crate::lanes::fused(
+            #[inline(always)]
+            || from_rotvec_f64(v.map(T::widen)),
+        )))
     }
 
     /// The rotation vector `θ n` with θ in [0, π].
@@ -112,9 +128,15 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline(always)]
     pub fn to_rotvec(self) -> [T; 3] {
-        let q = super::formulas::read_stored::<T, f64>(self.canonical().quaternion().wide());
-        let n = norm3(q.x, q.y, q.z);
-        let scale = if n == 0.0 { 2.0 / q.w } else { 2.0 * n.atan2(q.w) / n };
+        // The canonical sign (w ≥ 0) changes neither |v| nor |w|, so it is applied to the
+        // scale last, off the chain sqrt → atan2 → division that bounds a batch's speed
+        // (a row's chain is longer than the reorder window: 45 → 29 ns per row at 10⁶,
+        // one thread).
+        // The same bits as scaling `canonical()`: a sign flip is exact.
+        let q = super::formulas::read_stored::<T, f64>(self.quaternion().wide());
+        let (n, w) = (norm3(q.x, q.y, q.z), q.w.abs());
+        let scale = if n == 0.0 { 2.0 / w } else { 2.0 * n.atan2(w) / n };
+        let scale = scale.neg_if(super::formulas::canonical_flip(q));
         [scale * q.x, scale * q.y, scale * q.z].map(T::narrow)
     }
 
