@@ -258,6 +258,26 @@ def test_apply_of_a_vector_that_overflows_when_turned_raises():
     np.testing.assert_allclose(got, [1.5e308, 0.0, 1.5e308], rtol=1e-15, atol=1e293)
 
 
+@pytest.mark.parametrize("rotations", [1, 2])
+def test_float32_apply_that_rounds_past_the_float32_maximum_raises(rotations):
+    """Turned in float64 the vector stays finite; rounded to float32 a component passes
+    f32's maximum and becomes inf, so it is reported, not returned (found by cargo fuzz:
+    the kernels flagged the float64 value). Closed form: 45 degrees about z takes
+    (m, m, 0) to (0, sqrt(2) m, 0), with sqrt(2) m > f32 max for m = 0.8 f32 max."""
+    m = np.float32(0.8) * np.finfo(np.float32).max
+    r = rk.Rotation.from_rotvec(np.tile([0.0, 0.0, np.pi / 4], (rotations, 1)).astype(np.float32))
+    v = np.array([[1.0, 1.0, 0.0], [m, m, 0.0]], dtype=np.float32)
+    with pytest.raises(ValueError, match=r"vectors\[1\].*not finite"):
+        r.apply(v)
+    with pytest.raises(ValueError, match=r"vectors\[1\].*not finite"):
+        r[0].apply(v)
+    with pytest.raises(ValueError, match=r"not finite"):
+        r[0].apply(v[1])
+    # About x the same vector keeps its components within range: returned, finite.
+    got = rk.Rotation.from_rotvec(np.array([np.pi / 2, 0.0, 0.0], dtype=np.float32)).apply(v[1])
+    assert got.dtype == np.float32 and np.isfinite(got).all()
+
+
 # ------------------------------------------------------------------ one row in, one row out
 @pytest.mark.parametrize("dt", [np.float64, np.float32])
 def test_single_rows_come_back_one_dimensional_and_batches_two(dt):

@@ -462,7 +462,7 @@ pub fn check_batch<T: F>(data: &[u8]) {
             match (res, first_bad) {
                 (Ok(()), None) => assert_eq!(bits(o3.as_flattened()), bits(want.as_flattened()), "apply (inverse {inverse}) of {vs:?}"),
                 (Err((i, _)), Some(j)) => assert_eq!(i, j, "apply (inverse {inverse}): first error at {i}, the scalar method's at {j}"),
-                (g, f) => panic!("apply (inverse {inverse}): {g:?} where the scalar method's first bad row is {f:?}, v = {vs:?}"),
+                (g, f) => panic!("apply (inverse {inverse}): {g:?} where the scalar method's first bad row is {f:?}, q = {q:?}, v = {vs:?}, scalar {want:?}, batch {o3:?}"),
             }
             got.push((format!("apply {inverse}"), bits(o3.as_flattened())));
         }

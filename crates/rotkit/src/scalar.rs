@@ -28,6 +28,11 @@ pub trait Real:
     /// its own rounding, and the formulas that need `|q| = 1` take a Newton step in f64
     /// first ([`UnitQuaternion::from_near_unit`](crate::UnitQuaternion::from_near_unit)).
     const NARROW: bool;
+    /// The least magnitude in f64 that [`narrow`](Real::narrow) takes to infinity:
+    /// `2¹²⁸ − 2¹⁰³` for f32 (`f32::MAX` plus half its ulp, which rounds up: the last
+    /// bit of `f32::MAX` is odd), infinity for f64. A result is representable in `Self`
+    /// exactly when its magnitude is below this.
+    const INF_FROM: f64;
     /// Converts a literal. Exact for the small constants used by the Taylor branches.
     fn c(x: f64) -> Self;
     /// Machine epsilon of the type.
@@ -55,6 +60,7 @@ pub trait Real:
 
 impl Real for f32 {
     const NARROW: bool = true;
+    const INF_FROM: f64 = 340282356779733661637539395458142568448.0; // 2^128 - 2^103
     #[inline(always)]
     fn c(x: f64) -> Self {
         x as f32
@@ -87,6 +93,7 @@ impl Real for f32 {
 
 impl Real for f64 {
     const NARROW: bool = false;
+    const INF_FROM: f64 = f64::INFINITY;
     #[inline(always)]
     fn c(x: f64) -> Self {
         x

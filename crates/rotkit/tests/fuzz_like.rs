@@ -179,3 +179,16 @@ fn fuzz_like_batch_f64() {
     // The first byte sets the row count; f32-shaped inputs decode as f64 bit patterns too.
     run(12, 80, true, check_batch::<f64>, check_batch::<f64>);
 }
+
+/// Inputs cargo fuzz found, kept as regressions.
+#[test]
+fn fuzz_found() {
+    // float32 vectors near f32::MAX: a rotated component rounds past it (batch `apply`
+    // against the scalar `rotate`).
+    check_batch::<f32>(&[255, 0, 126]);
+    // The bound the kernels test against: the first f64 that rounds to an infinite f32.
+    use rotkit::Real;
+    let b = <f32 as Real>::INF_FROM;
+    assert_eq!(b, 2f64.powi(128) - 2f64.powi(103));
+    assert!((b as f32).is_infinite() && f64::from_bits(b.to_bits() - 1) as f32 == f32::MAX);
+}

@@ -193,14 +193,15 @@ impl<T: Real, const INV: bool> Kernel<4, 3, 0, 3> for Apply<T, INV> {
             q.w = -q.w;
         }
         let r = rotate_stored::<T, L>(q, v);
-        (r, !(r[0].is_finite() & r[1].is_finite() & r[2].is_finite()))
+        (r, not_representable::<T, L>(r))
     }
 }
 
-/// `M v` for one matrix `M` (f64, the rotation's) and many vectors.
-struct ByMatrix([[f64; 3]; 3]);
+/// `M v` for one matrix `M` (f64, the rotation's) and many vectors stored with
+/// precision `T`, flagging results that are not finite in `T`.
+struct ByMatrix<T>([[f64; 3]; 3], PhantomData<T>);
 
-impl Kernel<3, 0, 0, 3> for ByMatrix {
+impl<T: Real> Kernel<3, 0, 0, 3> for ByMatrix<T> {
     #[inline(always)]
     fn eval<L: Lane>(&self, v: [L; 3], _: [L; 0], _: [L; 0]) -> ([L; 3], L::Mask) {
         let (k, x) = (self.0, v[0]);
@@ -210,8 +211,17 @@ impl Kernel<3, 0, 0, 3> for ByMatrix {
             [x.splat(k[2][0]), x.splat(k[2][1]), x.splat(k[2][2])],
         ];
         let r = mat_vec(&m, v);
-        (r, !(r[0].is_finite() & r[1].is_finite() & r[2].is_finite()))
+        (r, not_representable::<T, L>(r))
     }
+}
+
+/// Lanes where a vector computed in f64 is not finite once rounded to `T`: NaN, or a
+/// component at or past [`Real::INF_FROM`] (a float32 vector near `f32::MAX`, turned,
+/// can round past it although the f64 value is finite; cargo fuzz found it).
+#[inline(always)]
+fn not_representable<T: Real, L: Lane>(r: [L; 3]) -> L::Mask {
+    let lim = r[0].splat(T::INF_FROM);
+    !(r[0].abs().lt(lim) & r[1].abs().lt(lim) & r[2].abs().lt(lim))
 }
 
 /// Vectors turned by the rotations (or by their inverses), broadcasting length 1:
@@ -230,7 +240,7 @@ pub fn apply<T: Storage>(q: &[Q<T>], v: &[V<T>], inverse: bool, out: &mut [V<T>]
         let u = unit(&q[0]);
         let m = (if inverse { u.inverse() } else { u }).quaternion().wide();
         let m = matrix_of(read_stored::<T, f64>(m));
-        lanes(&ByMatrix(m), (v, none(), none()), out, bad)
+        lanes(&ByMatrix::<T>(m, PhantomData), (v, none(), none()), out, bad)
     } else if inverse {
         lanes(&Apply::<T, true>(PhantomData), (q, v, none()), out, bad)
     } else {
