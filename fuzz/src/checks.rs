@@ -381,18 +381,19 @@ pub fn check_davenport<T: F>(data: &[u8]) {
     }
 }
 
-/// The batch kernels (`rotkit::batch::so3`) on up to 11 rows (so the SIMD blocks of
-/// four and the padded tail both run), for any input: no panic; `from_quat` errs
-/// exactly on a zero or non-finite row and stores unit rows (within 4 eps); and every
-/// kernel of the stored rotations (compose and apply with and without broadcasting,
-/// the matrix, Euler angles, slerp, powers, rotation vectors) gives, on the portable
-/// backend and on the CPU's SIMD one, the same bits as the scalar method applied to
-/// each row, `apply` and `from_rotvec` erring at the same first row.
 /// `rows` repeated to `n` rows.
 fn tiled<R: Copy>(rows: Vec<R>, n: usize) -> Vec<R> {
     (0..n).map(|i| rows[i % rows.len()]).collect()
 }
 
+/// The batch kernels (`rotkit::batch::so3`) on 1 to 11 rows, or those rows tiled to 37
+/// more (so the SIMD blocks of four, the staged groups of 8 vectors, the padded tail
+/// and the single-row splat all run), for any input: no panic; `from_quat` errs
+/// exactly on a zero or non-finite row and stores unit rows (within 4 eps); and every
+/// kernel of the stored rotations (compose and apply with and without broadcasting,
+/// the matrix, Euler angles, slerp, powers, rotation vectors) gives, on the portable
+/// backend and on the CPU's SIMD one, the same bits as the scalar method applied to
+/// each row, `apply` and `from_rotvec` erring at the same first row.
 pub fn check_batch<T: F>(data: &[u8]) {
     use rotkit::batch::dispatch::{set_backend, Backend};
     use rotkit::batch::so3;

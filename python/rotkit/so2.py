@@ -69,6 +69,7 @@ class Rotation2D:
     """
 
     __slots__ = ("_z",)
+    _z: np.ndarray  # the unit complex numbers as (..., 2) rows [re, im]
 
     def __init__(self, *args, **kwargs):
         raise TypeError("build a Rotation2D with from_angle, from_complex or from_matrix")

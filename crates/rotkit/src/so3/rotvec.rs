@@ -36,20 +36,17 @@ pub(crate) fn from_rotvec_series<L: Lane>(v: [L; 3]) -> (Quaternion<L>, L::Mask)
     let (s_hi, s_lo, c) = half_angle_sincos(w, w_lo);
     // v (s_hi + s_lo), rounded once by the FMA.
     let q = Quaternion { w: c, x: x.mul_add(s_hi, x * s_lo), y: y.mul_add(s_hi, y * s_lo), z: z.mul_add(s_hi, z * s_lo) };
-    (q, outside_series(w))
+    (q, outside_rotvec_series(v))
 }
 
-/// Whether `v` is outside the domain of [`from_rotvec_series`] (θ > π, or not finite),
-/// by the same test on the same `|v|²`, without the series.
+/// Whether `v` is outside the domain of [`from_rotvec_series`]: `|v|² > π²` (θ > π),
+/// or not finite. The one place of that test: the series' mask, and the check of a
+/// row without the series. `|v|²` is the series' own `w`: the same operations on the
+/// same inputs, so the same bits.
 #[inline(always)]
 pub(crate) fn outside_rotvec_series<L: Lane>(v: [L; 3]) -> L::Mask {
     let [x, y, z] = v;
-    outside_series((x * x + y * y) + z * z)
-}
-
-/// The domain test of [`from_rotvec_series`] on `w = |v|²`: `w > π²`, or NaN.
-#[inline(always)]
-fn outside_series<L: Lane>(w: L) -> L::Mask {
+    let w = (x * x + y * y) + z * z;
     !w.le(w.splat(crate::lanes::PI2))
 }
 
