@@ -331,20 +331,9 @@ def test_single_quaternion_results_built_by_the_extension_are_whole_quaternions(
         np.testing.assert_array_equal(pickle.loads(pickle.dumps(got)).wxyz, got.wxyz, err_msg=name)
 
 
-def _py_constructors():
-    from rotkit import rotation
-
-    return {
-        "from_quat": rotation._py_from_quat,
-        "from_rotvec": rotation._py_from_rotvec,
-        "from_matrix": rotation._py_from_matrix,
-        "from_euler": rotation._py_from_euler,
-    }
-
-
 def _constructor_calls():
-    """(name, args, kwargs): the compiled fast path's own cases and every kind of call
-    it hands on to the Python implementation."""
+    """(name, args, kwargs): single rows and batches of both float types, and every
+    other kind of call (lists, ints, options, N-D, keywords)."""
     g = np.random.default_rng(12)
     q = unit_quats(5, 13)
     v = g.uniform(-3, 3, (5, 3))
@@ -389,12 +378,13 @@ def _constructor_calls():
 
 
 @pytest.mark.parametrize("name,args,kwargs", _constructor_calls())
-def test_compiled_constructors_give_the_python_result_bit_for_bit(name, args, kwargs):
+def test_constructors_agree_with_scipy_on_every_kind_of_call(name, args, kwargs):
     got = getattr(rk.Rotation, name)(*args, **kwargs)
-    want = _py_constructors()[name](*args, **kwargs)
-    assert type(got) is rk.Rotation
-    assert got.as_quat().dtype == want.as_quat().dtype and got.single == want.single
-    np.testing.assert_array_equal(got.as_quat(), want.as_quat())
+    want = getattr(S, name)(*args, **kwargs)
+    assert type(got) is rk.Rotation and got.single == want.single
+    f32 = any(getattr(a, "dtype", None) == np.float32 for a in list(args) + list(kwargs.values()))
+    assert got.as_quat().dtype == (np.float32 if f32 else np.float64)
+    np.testing.assert_allclose(got.as_matrix(), want.as_matrix(), atol=1e-6 if f32 else 1e-15)
 
 
 BAD_CALLS = [
@@ -416,15 +406,14 @@ BAD_CALLS = [
 
 
 @pytest.mark.parametrize("name,args,kwargs", BAD_CALLS)
-def test_compiled_constructors_raise_what_the_python_ones_raise(name, args, kwargs):
-    with pytest.raises(Exception) as fast:
+def test_constructors_refuse_bad_input_with_a_message(name, args, kwargs):
+    # (including what scipy takes silently: a NaN rotation vector or matrix, NaN angles)
+    with pytest.raises((ValueError, TypeError)) as ours:
         getattr(rk.Rotation, name)(*args, **kwargs)
-    with pytest.raises(Exception) as slow:
-        _py_constructors()[name](*args, **kwargs)
-    assert type(fast.value) is type(slow.value) and str(fast.value) == str(slow.value)
+    assert len(str(ours.value)) > 10, name
 
 
-def test_compiled_constructors_keep_their_documented_signatures():
+def test_constructors_keep_their_documented_signatures():
     import inspect
 
     for name, params in {
@@ -439,9 +428,9 @@ def test_compiled_constructors_keep_their_documented_signatures():
 
 
 def test_single_products_checked_in_the_extension_fall_back_for_everything_else():
-    """Rotation.__mul__, Rotation.inv and Quaternion.__mul__ are C methods that take two
-    single operands of exactly the class (one row each, same dtype) themselves; every
-    other operand pair must still take the general path and give what it gave."""
+    """Rotation.__mul__, Rotation.inv and Quaternion.__mul__ compute two single operands
+    (one row each, same dtype) in the extension (`_rk.rotation_mul1`, ...); every other
+    operand pair must take the general path and give the batch result."""
     q = unit_quats(3, 21)
     a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
     ab = rk.Rotation.from_quat(q[:1]) * rk.Rotation.from_quat(q[1:2])
@@ -457,7 +446,7 @@ def test_single_products_checked_in_the_extension_fall_back_for_everything_else(
         3.0 * a
     with pytest.raises(TypeError):
         a * rk.Quaternion(1.0)
-    with pytest.raises(TypeError):
+    with pytest.raises((TypeError, AttributeError)):
         rk.Rotation.inv(3.0)
     P, Q = rk.Quaternion(1.0, 2.0, 3.0, 4.0), rk.Quaternion(-0.5, 0.25, 2.0, 1.0)
     w = np.array([1 * -0.5 - 2 * 0.25 - 3 * 2 - 4 * 1, 1 * 0.25 + 2 * -0.5 + 3 * 1 - 4 * 2,
@@ -479,8 +468,8 @@ class _SubRotation(rk.Rotation):
 @pytest.mark.parametrize("dt", [np.float64, np.float32])
 def test_single_results_held_inline_read_as_arrays(dt):
     """A single product keeps its row inline until Python reads `_quat`; then it is an
-    array like any other: right dtype and shape, writable, fresh per rotation, and
-    pickled, copied and indexed as before."""
+    array like any other (read-only, since the row stays the value): right dtype and
+    shape, made once, and pickled, copied and indexed as before."""
     import copy
     import pickle
 
@@ -506,13 +495,16 @@ def test_single_results_held_inline_read_as_arrays(dt):
     s._quat = np.array([0.0, 0.0, 0.0, 1.0], dt)
     np.testing.assert_array_equal(s.as_quat(), [0, 0, 0, 1])
     np.testing.assert_array_equal((s * a).as_quat(), a.as_quat())
-    # Subclasses take the general path and keep their class there.
-    sa = _SubRotation.from_quat(q[0])
-    assert isinstance(sa * b, rk.Rotation)
-    np.testing.assert_allclose((sa * b).as_quat(), want, rtol=0, atol=4 * np.finfo(dt).eps)
+    assert not r._quat.flags.writeable
+    with pytest.raises(ValueError):
+        r._quat[0] = 1.0
+    # Subclasses keep their class.
+    sa = _SubRotation(q[0])
+    assert type(sa * b) is _SubRotation and type(sa.inv()) is _SubRotation
+    np.testing.assert_array_equal((sa * b).as_quat(), want)
     # An instance with nothing stored reads as an unset attribute.
     with pytest.raises(AttributeError):
-        object.__new__(rk.Rotation)._quat
+        rk.Rotation.__new__(rk.Rotation)._quat
 
 
 @pytest.mark.parametrize("dt", [np.float64, np.float32])
@@ -527,17 +519,15 @@ def test_single_as_matrix_built_by_the_extension_is_the_batch_result(dt):
     m = r.as_matrix()
     m[:] = 0
     np.testing.assert_array_equal(r.as_matrix(), rk.Rotation.from_quat(q[:1]).as_matrix()[0])
-    with pytest.raises(TypeError):
-        _rk._matrix1(np.zeros(3))
 
 
 @pytest.mark.parametrize("dt", [np.float64, np.float32])
 @pytest.mark.parametrize("made", ["from_quat", "product"])
 def test_single_readers_in_c_are_the_batch_results(dt, made):
-    """as_quat, as_matrix, as_rotvec, apply, slerp and Quaternion.conj take a single
-    rotation (an array row, or a product's inline row) in C; each must give, bit for
-    bit, the general path's result on a batch of one, and hand every call with options
-    to the Python method."""
+    """as_quat, as_matrix, as_rotvec, apply, slerp and Quaternion.conj compute a single
+    rotation (an array row, or a product's inline row) in the extension; each must
+    give, bit for bit, the general path's result on a batch of one, with and without
+    options."""
     q = unit_quats(3, 41, dt)
     if made == "from_quat":
         a, b = rk.Rotation.from_quat(q[0]), rk.Rotation.from_quat(q[1])
@@ -580,7 +570,7 @@ def test_single_readers_in_c_are_the_batch_results(dt, made):
         a.slerp(b, float("nan"))
     with pytest.raises(TypeError):
         a.as_quat(1, 2, 3)
-    with pytest.raises(TypeError):
+    with pytest.raises((TypeError, AttributeError)):
         rk.Rotation.as_quat(3.0)
     P = rk.Quaternion.from_wxyz(q[0] * 3)
     same(P.conj().wxyz, rk.Quaternion.from_wxyz(q[:1] * 3).conj().wxyz[0])
@@ -589,7 +579,7 @@ def test_single_readers_in_c_are_the_batch_results(dt, made):
     same((P * P).conj().wxyz, (Pb * Pb).conj().wxyz[0])  # of an inline product
 
 
-def test_c_methods_keep_their_documented_signatures_and_docs():
+def test_hot_methods_keep_their_documented_signatures_and_docs():
     import inspect
 
     for cls, name, params in [

@@ -97,3 +97,31 @@ def test_pickle_keeps_single_versus_batch(kind):
     batch = MAKERS[kind]((1,), np.float64)
     assert pickle.loads(pickle.dumps(one)).shape == ()
     assert pickle.loads(pickle.dumps(batch)).shape == (1,)
+
+
+def test_pickles_written_by_version_0_1_0_still_load():
+    """tests/fixtures/pickles_v0.1.0.pkl was written before the storage classes became
+    PyO3 classes (tests/fixtures/make_pickles.py); each object must load and be the
+    rotation (scipy's, as the oracle) or quaternion it was made from."""
+    from pathlib import Path
+
+    from scipy.spatial.transform import Rotation as SR
+
+    cases = pickle.loads((Path(__file__).parent / "fixtures" / "pickles_v0.1.0.pkl").read_bytes())
+    assert len(cases) == 8
+    for name, (given, obj) in cases.items():
+        if name == "rotation product":
+            want = (SR.from_quat(given[0]) * SR.from_quat(given[1])).as_matrix()
+            np.testing.assert_allclose(obj.as_matrix(), want, atol=1e-15, err_msg=name)
+        elif name.startswith("rotation2d"):
+            np.testing.assert_allclose(obj.as_angle(), given, atol=1e-15, err_msg=name)
+        elif name.startswith("rotation"):
+            assert obj.as_quat().dtype == given.dtype and obj.shape == given.shape[:-1], name
+            tol = 1e-6 if given.dtype == np.float32 else 1e-15
+            want = SR.from_quat(given.astype(np.float64).reshape(-1, 4)).as_matrix().reshape(given.shape[:-1] + (3, 3))
+            np.testing.assert_allclose(obj.as_matrix(), want, atol=tol, err_msg=name)
+            # (and it still works as a rotation: composes with its inverse to the identity)
+            np.testing.assert_allclose((obj * obj.inv()).magnitude(), 0, atol=10 * tol, err_msg=name)
+        else:
+            np.testing.assert_array_equal(obj.wxyz, given, err_msg=name)
+            assert obj.shape == given.shape[:-1], name

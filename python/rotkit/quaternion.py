@@ -16,7 +16,11 @@ from ._arrays import as_real, broadcast_pair, common_dtype, last_dim
 __all__ = ["Quaternion"]
 
 
-_new = object.__new__
+# `_new(cls)` is an empty instance (the storage class's `__new__`); `_mul1`, `_conj1`
+# compute the result for one quaternion each from the rows held inline
+# (crates/rotkit-python/src/store.rs) and return None for anything else.
+_new = _rk._QuaternionBase.__new__
+_mul1, _conj1 = _rk.quaternion_mul1, _rk.quaternion_conj1
 
 
 def _wrap(arr: np.ndarray) -> "Quaternion":
@@ -176,8 +180,9 @@ class Quaternion(_rk._QuaternionBase):
     def __mul__(self, other):
         """The Hamilton product ``self * other`` (``ij = k``), or a real scalar multiple;
         broadcasting."""
-        # Replaced below the class by a C method that takes one quaternion each itself
-        # and calls this for everything else.
+        r = _mul1(self, other)
+        if r is not None:
+            return r
         if type(other) is Quaternion:
             a, b = self._q, other._q
             # Fast path: equal shapes and dtypes need no broadcasting or casting, and
@@ -277,6 +282,9 @@ class Quaternion(_rk._QuaternionBase):
     # ------------------------------------------------------------------ algebra
     def conj(self) -> "Quaternion":
         """The conjugate ``w − x i − y j − z k``."""
+        r = _conj1(self)
+        if r is not None:
+            return r
         a = self._q
         if a.ndim <= 2:
             return _rk.quat_conj(a, Quaternion)
@@ -387,8 +395,3 @@ Quaternion.i = _wrap(np.array([0.0, 1.0, 0.0, 0.0]))
 Quaternion.j = _wrap(np.array([0.0, 0.0, 1.0, 0.0]))
 Quaternion.k = _wrap(np.array([0.0, 0.0, 0.0, 1.0]))
 
-
-# Single-quaternion products and conjugates as C methods (see rotation.py).
-_rk._install_method(Quaternion, "__mul__", "quaternion_mul", Quaternion.__mul__, np.ndarray, "($self, other, /)")
-_rk._install_method(Quaternion, "conj", "quaternion_conj", Quaternion.conj, np.ndarray, "($self, /)")
-_rk._install_method(Quaternion, "conjugate", "quaternion_conj", Quaternion.conj, np.ndarray, "($self, /)")

@@ -7,7 +7,6 @@ A ``Rotation`` stores unit quaternions of shape ``(..., 4)`` in scalar-last orde
 
 from __future__ import annotations
 
-import math
 import warnings
 
 import numpy as np
@@ -19,10 +18,18 @@ from .exceptions import GimbalLockWarning
 __all__ = ["Rotation"]
 
 
-# A module-level name: looking up `object` and then its attribute costs a tenth of a
-# single-rotation call.
-_new = object.__new__
-_matrix1 = _rk._matrix1
+# Module-level names: looking up a module's attribute costs a tenth of a
+# single-rotation call. `_new(cls)` is an empty instance (the storage class's
+# `__new__`); the `_rk.rotation_*1` functions compute a method's result for one
+# rotation each, from the row held inline (crates/rotkit-python/src/store.rs), and
+# return None for anything else.
+_new = _rk._RotationBase.__new__
+_mul1, _inv1, _as_quat1 = _rk.rotation_mul1, _rk.rotation_inv1, _rk.rotation_as_quat1
+_as_matrix1, _as_rotvec1, _apply1, _slerp1 = _rk.rotation_as_matrix1, _rk.rotation_as_rotvec1, _rk.rotation_apply1, _rk.rotation_slerp1
+# The constructors' common call (a float ndarray of one or n rows, no options) through
+# the same kernel call as their general path, without its Python checks; None otherwise.
+_from_quat1, _from_rotvec1, _from_euler1, _from_matrix1 = (
+    _rk.rotation_from_quat1, _rk.rotation_from_rotvec1, _rk.rotation_from_euler1, _rk.rotation_from_matrix1)
 
 
 def _wrap(quat: np.ndarray, out=None) -> "Rotation":
@@ -142,6 +149,9 @@ class Rotation(_rk._RotationBase):
     def from_quat(quat, *, scalar_first: bool = False) -> "Rotation":
         """From quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z`` with
         ``scalar_first=True``), normalized. ValueError on a zero or non-finite one."""
+        r = _from_quat1(quat, scalar_first, Rotation)
+        if r is not None:
+            return r
         q = as_real(quat, "quat")
         nd = q.ndim
         if nd == 0 or q.shape[-1] != 4:
@@ -162,6 +172,9 @@ class Rotation(_rk._RotationBase):
         with ``det <= 0`` (reflection or singular) or non-finite entries raises
         ValueError. ``assume_valid`` is accepted for scipy compatibility and changes
         nothing: rotkit always checks (it costs little and never gives a wrong answer)."""
+        r = _from_matrix1(matrix, Rotation)
+        if r is not None:
+            return r
         m = as_real(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
@@ -172,6 +185,9 @@ class Rotation(_rk._RotationBase):
     @staticmethod
     def from_rotvec(rotvec, degrees: bool = False) -> "Rotation":
         """From rotation vectors (axis × angle), shape ``(..., 3)``."""
+        r = _from_rotvec1(rotvec, degrees, Rotation)
+        if r is not None:
+            return r
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
@@ -202,6 +218,9 @@ class Rotation(_rk._RotationBase):
             scipy 1.17, the last axis holds the angles of one rotation, so for one
             axis N rotations take shape ``(N, 1)``.
         """
+        r = _from_euler1(seq, angles, degrees, Rotation)
+        if r is not None:
+            return r
         if not isinstance(seq, str):
             raise TypeError(f"seq must be a str, got {type(seq).__name__}")
         a = angles_in(angles, "angles", degrees)
@@ -291,19 +310,22 @@ class Rotation(_rk._RotationBase):
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
         """Unit quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z``).
         ``canonical`` picks ``w >= 0`` (ties broken by the first non-zero of x, y, z)."""
+        r = _as_quat1(self, canonical, scalar_first)
+        if r is not None:
+            return r
         q = self._quat if self._quat_out is None else self._quat_out
-        if q.ndim == 1 and not canonical and not scalar_first:
-            return q.copy()  # (NumPy's copy is the cheaper call for one row; the kernel, split over threads, for many)
         r = _rk.so3_to_quat(q, bool(canonical), bool(scalar_first))
         return r if q.ndim <= 2 else r.reshape(q.shape)
 
     def as_matrix(self, out=None) -> np.ndarray:
         """Rotation matrices, shape ``(..., 3, 3)``, into ``out`` if given (same shape and dtype,
         C-contiguous), which avoids allocating for large batches."""
+        if out is None:
+            r = _as_matrix1(self)
+            if r is not None:
+                return r
         q = self._quat
         if out is None:
-            if q.ndim == 1:
-                return _matrix1(q)
             return _rk.so3_to_matrix(q).reshape(q.shape[:-1] + (3, 3))
         _check_out(out, q.shape[:-1] + (3, 3), q.dtype)
         _rk.so3_to_matrix(flat(q, 4), out.reshape(-1, 9))
@@ -311,6 +333,10 @@ class Rotation(_rk._RotationBase):
 
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors, shape ``(..., 3)``, with angle in [0, π]."""
+        if degrees is False:
+            r = _as_rotvec1(self)
+            if r is not None:
+                return r
         q = self._quat
         r = _rk.so3_to_rotvec(q)
         return angles_out(r if q.ndim <= 2 else r.reshape(q.shape[:-1] + (3,)), degrees)
@@ -363,10 +389,10 @@ class Rotation(_rk._RotationBase):
         """Turn vectors, shape ``(..., 3)``, by the rotations (``q v q*``), or by their
         inverses. One rotation with N vectors, N with N, or N with one. ``out`` is
         an optional preallocated result array."""
-        q = self._quat
-        if out is None and q.ndim == 1 and type(vectors) is np.ndarray and vectors.shape == (3,) and vectors.dtype is q.dtype:
-            # One rotation, one vector: straight to the kernel (which checks finiteness).
-            return _rk.so3_apply(q, vectors, bool(inverse))
+        if out is None and type(inverse) is bool:
+            r = _apply1(self, vectors, inverse)
+            if r is not None:
+                return r
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
@@ -387,8 +413,9 @@ class Rotation(_rk._RotationBase):
 
     def __mul__(self, other) -> "Rotation":
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
-        # Replaced below the class by a C method that takes one rotation each (the
-        # common case in control loops) itself and calls this for everything else.
+        r = _mul1(self, other)  # one rotation each, the common case in control loops
+        if r is not None:
+            return r
         if not isinstance(other, Rotation):
             return NotImplemented
         a, b = self._quat, other._quat
@@ -402,7 +429,9 @@ class Rotation(_rk._RotationBase):
 
     def inv(self) -> "Rotation":
         """The inverse rotations."""
-        # Replaced below the class by a C method, as __mul__.
+        r = _inv1(self)
+        if r is not None:
+            return r
         q, o = self._quat, self._quat_out
         if o is not None:
             return _wrap(_rk.so3_inverse(q).reshape(q.shape), _rk.so3_inverse(o).reshape(o.shape))
@@ -481,12 +510,10 @@ class Rotation(_rk._RotationBase):
         (``t`` broadcasts). ``t = 0`` gives ``self``, ``t = 1`` gives ``other``."""
         if not isinstance(other, Rotation):
             raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        r = _slerp1(self, other, t)  # one rotation each and a finite Python float
+        if r is not None:
+            return r
         a, b = self._quat, other._quat
-        if type(t) is float and a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
-            # One rotation each and a Python float: straight to the kernel.
-            if not math.isfinite(t):
-                raise ValueError("t[0] has a non-finite component (NaN or inf); expected finite values")
-            return _rk.so3_slerp_one(a, b, t, False, Rotation)
         tt = as_real(t, "t")
         check_finite(tt, "t")
         dt = common_dtype(a, b)
@@ -607,34 +634,6 @@ class Rotation(_rk._RotationBase):
         from scipy.spatial.transform import Rotation as ScipyRotation
 
         return ScipyRotation.from_quat(self._quat)
-
-
-# The single-call entry points: compiled versions of four constructors that take a
-# NumPy float array of one or n rows with no options straight to the kernel, and hand
-# every other call to the Python implementation above, unchanged (rotkit._rotkit's
-# `fast` module: the Python frame and checks were half of a single from_quat).
-_py_from_quat, _py_from_rotvec = Rotation.from_quat, Rotation.from_rotvec
-_py_from_matrix, _py_from_euler = Rotation.from_matrix, Rotation.from_euler
-_rk._register_fast(Rotation, np.ndarray, _py_from_quat, _py_from_rotvec, _py_from_matrix, _py_from_euler)
-# The single-rotation cases of these methods run as C methods of the class
-# (crates/rotkit-python/src/methods.rs): no Python frame, and a product's row held
-# inline. Every other call goes to the Python method above, passed as the fallback,
-# whose docstring the C method takes.
-for _name, _which, _sig in (
-    ("__mul__", "rotation_mul", "($self, other, /)"),
-    ("inv", "rotation_inv", "($self, /)"),
-    ("as_quat", "rotation_as_quat", "($self, /, canonical=False, *, scalar_first=False)"),
-    ("as_matrix", "rotation_as_matrix", "($self, /, out=None)"),
-    ("as_rotvec", "rotation_as_rotvec", "($self, /, degrees=False)"),
-    ("apply", "rotation_apply", "($self, /, vectors, inverse=False, out=None)"),
-    ("slerp", "rotation_slerp", "($self, /, other, t)"),
-):
-    _rk._install_method(Rotation, _name, _which, getattr(Rotation, _name), np.ndarray, _sig)
-del _name, _which, _sig
-Rotation.from_quat = staticmethod(_rk._from_quat)
-Rotation.from_rotvec = staticmethod(_rk._from_rotvec)
-Rotation.from_matrix = staticmethod(_rk._from_matrix)
-Rotation.from_euler = staticmethod(_rk._from_euler)
 
 
 def _order(order) -> bool:

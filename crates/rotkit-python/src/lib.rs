@@ -9,14 +9,12 @@
 //! float64, and flattened to two dimensions `(n, k)`; the façade restores shapes.
 
 mod errors;
-mod fast;
-mod holder;
 mod interp;
 mod marshal;
-mod methods;
 mod quat;
 mod so2;
 mod so3;
+mod store;
 
 use pyo3::prelude::*;
 
@@ -94,9 +92,8 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     quat::register(m)?;
     so2::register(m)?;
     so3::register(m)?;
+    so3::register_constructors(m)?;
     interp::register(m)?;
-    fast::register(m)?;
-    methods::register(m)?;
-    holder::register(m)?;
+    store::register(m)?;
     Ok(())
 }

@@ -246,15 +246,18 @@ pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize
 }
 
 /// The rotation(s) `value` (an array `(..., 4)`) as a new instance of `cls`, or `value`
-/// itself when `cls` is None. `cls` subclasses `_RotationBase` ([`crate::holder`]).
+/// itself when `cls` is None. `cls` subclasses `_RotationBase` ([`crate::store`]).
 pub fn rotation<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     match cls {
         None => Ok(value),
-        Some(cls) => crate::holder::with_array(cls, value),
+        Some(cls) => crate::store::rotation_of(cls, value),
     }
 }
 
 /// [`rotation`] for `rotkit.Quaternion` (`_QuaternionBase`).
 pub fn quaternion<'py>(cls: Option<&Bound<'py, pyo3::types::PyType>>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    rotation(cls, value)
+    match cls {
+        None => Ok(value),
+        Some(cls) => crate::store::quaternion_of(cls, value),
+    }
 }

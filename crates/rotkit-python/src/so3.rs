@@ -108,7 +108,7 @@ pub(crate) fn so3_from_quat<'py>(
         use numpy::{IntoPyArray, PyUntypedArrayMethods};
         let shape = stored.cast::<numpy::PyArrayDyn<f32>>()?.shape().to_vec();
         let out = normalized.into_flattened().into_pyarray(py).reshape(shape)?;
-        crate::holder::set_out_array(&obj, out.into_any());
+        crate::store::set_out_array(&obj, out.into_any())?;
     }
     Ok(obj)
 }
@@ -364,28 +364,7 @@ fn so3_slerp<'py>(
     dispatch!(a, imp(py, a, b, t, normalized_linear))
 }
 
-/// Slerp (or nlerp) of one `(4,)` rotation to another at a finite real `t`: the
-/// single-rotation shortcut of [`so3_slerp`], with no `(n, 1)` array for `t`.
-#[pyfunction]
-#[pyo3(signature = (a, b, t, normalized_linear, cls=None))]
-fn so3_slerp_one<'py>(
-    py: Python<'py>,
-    a: &Bound<'py, PyAny>,
-    b: &Bound<'py, PyAny>,
-    t: f64,
-    normalized_linear: bool,
-    cls: Option<&Bound<'py, PyType>>,
-) -> PyResult<Bound<'py, PyAny>> {
-    fn imp<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: f64, nl: bool) -> PyResult<Bound<'py, PyAny>> {
-        let tt = [T::c(t)];
-        binary::<T, 4, 4, 4>(py, ("self", a), ("other", b), |x, y, o| if nl { k::nlerp(x, y, &tt, o) } else { k::slerp(x, y, &tt, o) })
-    }
-    let r: PyResult<Bound<'py, PyAny>> = dispatch!(a, imp(py, a, b, t, normalized_linear));
-    rotation(cls, r?)
-}
-
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(so3_slerp_one, m)?)?;
     m.add_function(wrap_pyfunction!(so3_compose, m)?)?;
     m.add_function(wrap_pyfunction!(so3_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(so3_from_matrix, m)?)?;
@@ -407,5 +386,104 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(so3_to_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(so3_davenport_axes, m)?)?;
     m.add_function(wrap_pyfunction!(so3_slerp, m)?)?;
+    Ok(())
+}
+
+// ------------------------------------------------------------------ constructors, the common call
+
+/// Whether `a` is exactly a `numpy.ndarray` of float32 or float64, of one or two
+/// dimensions, the last of length `k`: what the constructors below take.
+fn plain_rows(a: &Bound<'_, PyAny>, k: usize) -> bool {
+    use numpy::{PyUntypedArray, PyUntypedArrayMethods};
+    if !a.get_type().is(a.py().get_type::<PyUntypedArray>()) {
+        return false;
+    }
+    let Ok(u) = a.cast::<PyUntypedArray>() else { return false };
+    let shape = u.shape();
+    matches!(shape.len(), 1 | 2) && shape.last() == Some(&k) && (is_f32(a) || a.cast::<numpy::PyArrayDyn<f64>>().is_ok())
+}
+
+/// `Rotation.from_quat(q, scalar_first=...)` for a float array `(4,)` or `(n, 4)` and
+/// a bool: [`so3_from_quat`], the call the method's general path makes after its
+/// checks; None for any other arguments.
+#[pyfunction]
+fn rotation_from_quat1<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    scalar_first: &Bound<'py, PyAny>,
+    cls: &Bound<'py, PyType>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    match scalar_first.cast_exact::<pyo3::types::PyBool>() {
+        Ok(sf) if plain_rows(q, 4) => so3_from_quat(py, q, sf.is_true(), Some(cls)).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// `Rotation.from_rotvec(v)` (radians) for a float array `(3,)` or `(n, 3)`; else None.
+#[pyfunction]
+fn rotation_from_rotvec1<'py>(
+    py: Python<'py>,
+    v: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+    cls: &Bound<'py, PyType>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    if degrees.is(pyo3::types::PyBool::new(py, false)) && plain_rows(v, 3) {
+        return so3_from_rotvec(py, v, Some(cls)).map(Some);
+    }
+    Ok(None)
+}
+
+/// `Rotation.from_euler(seq, angles)` (radians) for a str and a float array `(k,)` or
+/// `(n, k)`, `k` the letters of `seq`; else None.
+#[pyfunction]
+fn rotation_from_euler1<'py>(
+    py: Python<'py>,
+    seq: &Bound<'py, PyAny>,
+    angles: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+    cls: &Bound<'py, PyType>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Ok(s) = seq.cast_exact::<pyo3::types::PyString>() else { return Ok(None) };
+    let s = s.to_str()?;
+    if degrees.is(pyo3::types::PyBool::new(py, false)) && plain_rows(angles, s.chars().count()) {
+        return so3_from_euler(py, s, angles, Some(cls)).map(Some);
+    }
+    Ok(None)
+}
+
+/// `Rotation.from_matrix(m)` for one C-contiguous float `(3, 3)` array: the kernel on
+/// its row, the rotation held inline; else None.
+#[pyfunction]
+fn rotation_from_matrix1<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    use numpy::{PyArray2, PyUntypedArray, PyUntypedArrayMethods};
+    fn one<'py, T: Float>(py: Python<'py>, m: &Bound<'py, PyArray2<T>>) -> PyResult<Bound<'py, PyAny>> {
+        let row: [T; 9] = m.to_vec().ok().and_then(|v| v.try_into().ok()).expect("a C-contiguous (3, 3) array has 9 entries");
+        let mut out = [[T::zero(); 4]];
+        k::from_matrix(&[row], &mut out).map_err(|e| batch_error("matrix", e))?;
+        Ok(numpy::PyArray1::from_slice(py, &out[0]).into_any())
+    }
+    if !m.get_type().is(py.get_type::<PyUntypedArray>()) {
+        return Ok(None);
+    }
+    let Ok(u) = m.cast::<PyUntypedArray>() else { return Ok(None) };
+    if u.shape() != [3, 3] || !u.is_c_contiguous() {
+        return Ok(None);
+    }
+    let q = if let Ok(a) = m.cast::<PyArray2<f64>>() {
+        one(py, a)?
+    } else if let Ok(a) = m.cast::<PyArray2<f32>>() {
+        one(py, a)?
+    } else {
+        return Ok(None);
+    };
+    rotation(Some(cls), q).map(Some)
+}
+
+/// Registers the constructors of the common call.
+pub fn register_constructors(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(rotation_from_quat1, m)?)?;
+    m.add_function(wrap_pyfunction!(rotation_from_rotvec1, m)?)?;
+    m.add_function(wrap_pyfunction!(rotation_from_euler1, m)?)?;
+    m.add_function(wrap_pyfunction!(rotation_from_matrix1, m)?)?;
     Ok(())
 }
