@@ -125,7 +125,7 @@ class Rotation(_rk._RotationBase):
 
     # The quaternions live in `_quat`, an attribute of the compiled base class: an
     # array (..., 4), or one row held inline until first read (crates/rotkit-python/
-    # src/holder.rs). `_quat_out`, also of the base, is None or what `as_quat` returns
+    # src/store.rs). `_quat_out`, also of the base, is None or what `as_quat` returns
     # instead: `from_quat` stores float32 quaternions that are unit to rounding as
     # given, so that every reader computes from the exact rotation given, and keeps
     # their normalized value (scipy's) for `as_quat` where it differs. Indexing,
