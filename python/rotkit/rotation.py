@@ -292,8 +292,8 @@ class Rotation(_rk._RotationBase):
         """Unit quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z``).
         ``canonical`` picks ``w >= 0`` (ties broken by the first non-zero of x, y, z)."""
         q = self._quat if self._quat_out is None else self._quat_out
-        if not canonical and not scalar_first:
-            return q.copy()
+        if q.ndim == 1 and not canonical and not scalar_first:
+            return q.copy()  # (NumPy's copy is the cheaper call for one row; the kernel, split over threads, for many)
         r = _rk.so3_to_quat(q, bool(canonical), bool(scalar_first))
         return r if q.ndim <= 2 else r.reshape(q.shape)
 

@@ -30,8 +30,18 @@ impl Rng {
 fn all_ops<T: Real>(n: usize) -> Vec<(String, Vec<u64>)> {
     let mut r = Rng(n as u64 + 7);
     let mut next = || r.next();
-    let quats: Vec<[T; 4]> = (0..n).map(|_| [next(), next(), next(), next()].map(T::c)).collect();
+    let mut quats: Vec<[T; 4]> = (0..n).map(|_| [next(), next(), next(), next()].map(T::c)).collect();
     let rot: Vec<[T; 4]> = quats.iter().map(|a| UnitQuaternion::try_new(Quaternion::from_xyzw(*a)).unwrap().to_xyzw()).collect();
+    // from_quat's other paths: unit rows (kept as given in float32), and in float64
+    // rows whose |q|² is subnormal or overflows (normalized after an exact rescale).
+    for (i, a) in quats.iter_mut().enumerate() {
+        match i % 7 {
+            3 => *a = rot[i],
+            5 if !T::NARROW => *a = a.map(|x| x * T::c(1e-160)),
+            6 if !T::NARROW => *a = a.map(|x| x * T::c(1e160)),
+            _ => {}
+        }
+    }
     let rot_b: Vec<[T; 4]> = rot.iter().rev().copied().collect();
     let vec3: Vec<[T; 3]> = (0..n).map(|_| [next(), next(), next()].map(|x| T::c(2.0 * x))).collect();
     let t: Vec<T> = (0..n).map(|i| T::c(if i % 9 == 4 { 3.5 } else { (i % 11) as f64 / 10.0 })).collect();

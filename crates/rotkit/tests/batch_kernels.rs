@@ -132,6 +132,10 @@ macro_rules! batch_laws {
                 check("from_mrp", n, &q, |i| UnitQuaternion::from_mrp(v[i]).unwrap().to_xyzw());
                 let raw = quats(n, 7);
                 batch::so3::from_quat(&raw, false, &mut q).unwrap();
+                if !T::NARROW {
+                    // (float32 keeps rows that are unit as given: from_quat_keeps_... below)
+                    check("from_quat", n, &q, |i| UnitQuaternion::try_new(Quaternion::from_xyzw(raw[i])).unwrap().to_xyzw());
+                }
                 let mut normalized = vec![[T::zero(); 4]; n];
                 batch::so3::from_quat_and_normalized(&raw, false, &mut q, &mut normalized).unwrap();
                 check("from_quat normalized", n, &normalized, |i| {

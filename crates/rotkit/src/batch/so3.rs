@@ -78,14 +78,50 @@ fn as_given<T: Real>(a: &Q<T>, scalar_first: bool) -> (Q<T>, Quaternion<f64>, bo
 /// float64). `as_quat` returns the normalized quaternion instead, which is what scipy
 /// returns ([`from_quat_and_normalized`]). f64 stores the normalized value.
 pub fn from_quat<T: Real>(q: &[Q<T>], scalar_first: bool, out: &mut [Q<T>]) -> Result<(), Fail> {
-    try_map(q, out, |a| {
-        let (raw, u, kept) = as_given(a, scalar_first);
-        u.check("quaternion")?;
-        if kept {
-            return Ok(raw);
-        }
-        Ok(UnitQuaternion::<T>::try_new(Quaternion::narrowed(u))?.to_xyzw())
-    })
+    // A flagged chunk holds a zero or non-finite row: its first one.
+    let bad = |a: &Q<T>| as_given(a, scalar_first).1.check("quaternion").err();
+    let first_bad = |s: usize, o: &mut [Q<T>]| q[s..s + o.len()].iter().position(|a| bad(a).is_some()).map(|k| s + k);
+    let flagged = if scalar_first {
+        lanes(&FromQuat::<T, true>(PhantomData), (q, none(), none()), out, first_bad)
+    } else {
+        lanes(&FromQuat::<T, false>(PhantomData), (q, none(), none()), out, first_bad)
+    };
+    match flagged {
+        Some(i) => Err((i, bad(&q[i]).expect("a flagged row is zero or non-finite"))),
+        None => Ok(()),
+    }
+}
+
+/// [`UnitQuaternion::try_new`] of a row given as `[x, y, z, w]` (`[w, x, y, z]` if
+/// `SF`), or the row itself where [`as_given`] keeps it; flags the zero and non-finite
+/// rows. The scalar path (`try_new`) and this one share `normalize_lanes`, so a row
+/// has the same bits on every backend.
+struct FromQuat<T, const SF: bool>(PhantomData<T>);
+
+impl<T: Real, const SF: bool> Kernel<4, 0, 0, 4> for FromQuat<T, SF> {
+    const UNROLL: usize = 2;
+    #[inline(always)]
+    fn eval<L: Lane>(&self, given: [L; 4], _: [L; 0], _: [L; 0]) -> ([L; 4], L::Mask) {
+        let u = if SF { Quaternion::from_wxyz(given) } else { xyzw(given) };
+        let zero = u.w.splat(0.0);
+        // A sum of |·| is 0 only for zeros.
+        let finite = u.w.is_finite() & u.x.is_finite() & u.y.is_finite() & u.z.is_finite();
+        let is_zero = (u.w.abs() + u.x.abs() + u.y.abs() + u.z.abs()).eq(zero);
+        let n = crate::quaternion::normalize_lanes(u);
+        let out = if T::NARROW {
+            let band = u.w.splat(T::eps().widen() * (1.0 + 1.0 / 256.0));
+            let kept = (u.norm2_lanes() - u.w.splat(1.0)).abs().le(band);
+            Quaternion {
+                w: L::select(kept, u.w, n.w),
+                x: L::select(kept, u.x, n.x),
+                y: L::select(kept, u.y, n.y),
+                z: L::select(kept, u.z, n.z),
+            }
+        } else {
+            n
+        };
+        (out.to_xyzw(), !finite | is_zero)
+    }
 }
 
 /// The normalized quaternions of the rows [`from_quat`] kept as given: two Newton

@@ -16,6 +16,8 @@ mod fmt;
 mod matrix;
 mod ops;
 
+pub(crate) use algebra::normalize_lanes;
+
 use crate::lanes::Lane;
 use crate::Real;
 
