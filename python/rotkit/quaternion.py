@@ -1,7 +1,22 @@
 """General quaternions (the notes §7–9), batched like ndarrays.
 
-``Quaternion`` holds an array of shape ``(..., 4)`` in ``w, x, y, z`` order.
-``*`` is the Hamilton product (``ij = k``); the formulas live in the Rust core.
+``Quaternion`` is the algebra of ``w + x i + y j + z k`` with Hamilton's product
+(``i² = j² = k² = ijk = −1``, so ``ij = k``): sums, products, conjugates,
+inverses, norms, ``exp``, ``log`` and real powers, and the 4×4 matrices of
+multiplication. A ``Quaternion`` holds an array of shape ``(..., 4)`` in
+``w, x, y, z`` order (scalar first, as in the notes) and broadcasts like NumPy.
+Unit quaternions as rotations are :class:`rotkit.Rotation`; convert with
+:meth:`Quaternion.to_rotation` and :meth:`Rotation.as_quaternion`. The formulas
+live in the Rust core.
+
+Examples
+--------
+>>> import rotkit as rk
+>>> i, j, k = rk.Quaternion.i, rk.Quaternion.j, rk.Quaternion.k
+>>> print(i * j)
+0 + 0i + 0j + 1k
+>>> print(j * i)
+0 + 0i + 0j - 1k
 """
 
 from __future__ import annotations
@@ -32,22 +47,73 @@ def _scalar_like(x) -> bool:
 class Quaternion(_rk._QuaternionBase):
     """A quaternion ``w + x i + y j + z k``, or an array of them.
 
+    The components are the scalar (real) part ``w`` and the vector (imaginary)
+    part ``(x, y, z)``. The product ``*`` is Hamilton's and is not commutative;
+    ``+``, ``-``, ``*`` and ``/`` also take real scalars and arrays, and
+    ``q ** t`` is a real power. Every operation works elementwise on arrays of
+    quaternions and broadcasts like NumPy; ``shape`` is the batch shape (``()``
+    for one quaternion). ``str(q)`` is the algebraic form, for example
+    ``1 + 2i + 3j + 4k``.
+
     Parameters
     ----------
-    w, x, y, z : array_like
-        The components; scalars or arrays that broadcast together. ``x, y, z``
-        default to 0, so ``Quaternion(2)`` is the real number 2.
+    w, x, y, z : float or array_like
+        The components, scalars or arrays that broadcast together. `x`, `y` and
+        `z` default to 0, so ``Quaternion(2)`` is the real number 2 and
+        ``Quaternion(a, b)`` the complex number ``a + bi``.
+
+    Attributes
+    ----------
+    one, i, j, k : Quaternion
+        The units ``1``, ``i``, ``j`` and ``k`` (class attributes).
+
+    Raises
+    ------
+    TypeError
+        If a component is not real numbers (strings, complex, booleans).
+    ValueError
+        If the components do not broadcast together.
+
+    See Also
+    --------
+    Rotation : unit quaternions as 3D rotations.
+    Rotation2D : unit complex numbers as 2D rotations.
 
     Notes
     -----
-    ``shape`` is the batch shape (``()`` for one quaternion). float32 input stays
-    float32; other real input is float64. Operators broadcast like NumPy.
+    float32 components (all of them) give a float32 quaternion; any other real
+    input is float64. Nothing normalizes a ``Quaternion``: it is general algebra.
+    Arrays of components enter as ``w, x, y, z`` (:meth:`from_wxyz`) or
+    ``x, y, z, w`` (:meth:`from_xyzw`); the order is always named.
 
     Examples
     --------
+    >>> import numpy as np
     >>> import rotkit as rk
-    >>> print(rk.Quaternion(1, 2, 3, 4) * rk.Quaternion(0, 5, 6, 0))
+
+    The notes' product of §7 and its reverse (not commutative):
+
+    >>> p, q = rk.Quaternion(1, 2, 3, 4), rk.Quaternion(0, 5, 6, 0)
+    >>> print(p * q)
     -28 - 19i + 26j - 3k
+    >>> print(q * p)
+    -28 + 29i - 14j + 3k
+
+    The units:
+
+    >>> i, j, k = rk.Quaternion.i, rk.Quaternion.j, rk.Quaternion.k
+    >>> print(i * i, "|", i * j * k)
+    -1 + 0i + 0j + 0k | -1 + 0i + 0j + 0k
+
+    Arrays of quaternions broadcast:
+
+    >>> a = rk.Quaternion(np.arange(3.0), 1)         # 0 + i, 1 + i, 2 + i
+    >>> a.shape
+    (3,)
+    >>> (a * rk.Quaternion.j).wxyz
+    array([[0., 0., 0., 1.],
+           [0., 0., 1., 1.],
+           [0., 0., 2., 1.]])
     """
 
     # `_q` (w, x, y, z) is an attribute of the compiled base class, as Rotation's `_quat`.
@@ -62,21 +128,118 @@ class Quaternion(_rk._QuaternionBase):
     # ------------------------------------------------------------------ construction
     @classmethod
     def from_wxyz(cls, wxyz) -> "Quaternion":
-        """From an array of shape ``(..., 4)`` in scalar-first order ``w, x, y, z``."""
+        """Initialize from an array in scalar-first order ``w, x, y, z``.
+
+        Parameters
+        ----------
+        wxyz : array_like, shape (..., 4)
+            The components along the last axis, the scalar first.
+
+        Returns
+        -------
+        quaternion : Quaternion
+            Quaternions of shape ``wxyz.shape[:-1]`` (a copy of the data).
+
+        Raises
+        ------
+        ValueError
+            If the last axis does not have length 4.
+        TypeError
+            If `wxyz` is not real numbers.
+
+        See Also
+        --------
+        from_xyzw, wxyz
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion.from_wxyz([1, 2, 3, 4])
+        >>> print(q)
+        1 + 2i + 3j + 4k
+        >>> rk.Quaternion.from_wxyz([[1, 0, 0, 0], [0, 1, 0, 0]]).shape
+        (2,)
+        """
         a = as_real(wxyz, "wxyz")
         last_dim(a, 4, "wxyz", "quaternions as w, x, y, z")
         return _wrap(a.copy())
 
     @classmethod
     def from_xyzw(cls, xyzw) -> "Quaternion":
-        """From an array of shape ``(..., 4)`` in scalar-last order ``x, y, z, w`` (scipy, ROS)."""
+        """Initialize from an array in scalar-last order ``x, y, z, w``.
+
+        The order of scipy's ``Rotation.as_quat``, ROS messages and Eigen's
+        ``coeffs()``.
+
+        Parameters
+        ----------
+        xyzw : array_like, shape (..., 4)
+            The components along the last axis, the scalar last.
+
+        Returns
+        -------
+        quaternion : Quaternion
+            Quaternions of shape ``xyzw.shape[:-1]``.
+
+        Raises
+        ------
+        ValueError
+            If the last axis does not have length 4.
+        TypeError
+            If `xyzw` is not real numbers.
+
+        See Also
+        --------
+        from_wxyz, xyzw
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion.from_xyzw([2, 3, 4, 1]))
+        1 + 2i + 3j + 4k
+        """
         a = as_real(xyzw, "xyzw")
         last_dim(a, 4, "xyzw", "quaternions as x, y, z, w")
         return _wrap(np.ascontiguousarray(a[..., [3, 0, 1, 2]]))
 
     @classmethod
     def from_scalar_vector(cls, w, v) -> "Quaternion":
-        """From the scalar-vector form ``(w, v)``: ``w`` of shape ``(...)``, ``v`` of shape ``(..., 3)``."""
+        """Initialize from the scalar-vector form ``(w, v)``.
+
+        The notes' third form of a quaternion: ``q = (w, v)`` with ``w`` real and
+        ``v`` a 3-vector, so that ``(0, v₁)(0, v₂) = (−v₁·v₂, v₁ × v₂)``.
+
+        Parameters
+        ----------
+        w : float or array_like, shape (...)
+            The scalar parts.
+        v : array_like, shape (..., 3)
+            The vector parts; their batch shape broadcasts with that of `w`.
+
+        Returns
+        -------
+        quaternion : Quaternion
+            Quaternions of the broadcast batch shape.
+
+        Raises
+        ------
+        ValueError
+            If `v` does not have shape ``(..., 3)`` or the shapes do not broadcast.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion.from_scalar_vector(1, [2, 3, 4]))
+        1 + 2i + 3j + 4k
+
+        The product of two pure quaternions holds both the dot and the cross product
+        (the notes' §7 vectors):
+
+        >>> v1 = rk.Quaternion.from_scalar_vector(0, [2, 3, 4])
+        >>> v2 = rk.Quaternion.from_scalar_vector(0, [5, 6, 0])
+        >>> print(v1 * v2)
+        -28 - 24i + 20j - 3k
+        """
         w = as_real(w, "w")
         v = as_real(v, "v")
         last_dim(v, 3, "v", "vector parts")
@@ -91,51 +254,155 @@ class Quaternion(_rk._QuaternionBase):
     # ------------------------------------------------------------------ components
     @property
     def w(self) -> np.ndarray:
+        """The scalar component ``w`` (the real part), shape ``shape``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print(q.w)
+        1.0
+        >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).w
+        array([1., 5.])
+        """
         return self._q[..., 0]
 
     @property
     def x(self) -> np.ndarray:
+        """The ``i`` component ``x``, shape ``shape``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print(q.x)
+        2.0
+        >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).x
+        array([2., 6.])
+        """
         return self._q[..., 1]
 
     @property
     def y(self) -> np.ndarray:
+        """The ``j`` component ``y``, shape ``shape``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print(q.y)
+        3.0
+        >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).y
+        array([3., 7.])
+        """
         return self._q[..., 2]
 
     @property
     def z(self) -> np.ndarray:
+        """The ``k`` component ``z``, shape ``shape``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print(q.z)
+        4.0
+        >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).z
+        array([4., 8.])
+        """
         return self._q[..., 3]
 
     @property
     def scalar(self) -> np.ndarray:
-        """The real part ``w``, shape ``(...)``."""
+        """The scalar (real) part ``w``, shape ``shape``; the same as :attr:`w`.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(1, 2, 3, 4).scalar)
+        1.0
+        """
         return self._q[..., 0]
 
     @property
     def vector(self) -> np.ndarray:
-        """The imaginary part ``(x, y, z)``, shape ``(..., 3)``."""
+        """The vector (imaginary) part ``(x, y, z)``, shape ``shape + (3,)``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1, 2, 3, 4).vector
+        array([2., 3., 4.])
+        """
         return self._q[..., 1:]
 
     @property
     def wxyz(self) -> np.ndarray:
-        """The components as ``(..., 4)`` in ``w, x, y, z`` order (a copy)."""
+        """The components in ``w, x, y, z`` order, shape ``shape + (4,)`` (a copy).
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1, 2, 3, 4).wxyz
+        array([1., 2., 3., 4.])
+        """
         return self._q.copy()
 
     @property
     def xyzw(self) -> np.ndarray:
-        """The components as ``(..., 4)`` in ``x, y, z, w`` order (a copy)."""
+        """The components in ``x, y, z, w`` order, shape ``shape + (4,)`` (a copy).
+
+        The order of scipy's ``Rotation.from_quat`` and of ROS.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1, 2, 3, 4).xyzw
+        array([2., 3., 4., 1.])
+        """
         return np.ascontiguousarray(self._q[..., [1, 2, 3, 0]])
 
     @property
     def shape(self) -> tuple:
-        """The batch shape; ``()`` for a single quaternion."""
+        """The batch shape: ``()`` for a single quaternion.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1, 2, 3, 4).shape
+        ()
+        >>> rk.Quaternion.from_wxyz(np.zeros((2, 5, 4))).shape
+        (2, 5)
+        """
         return self._q.shape[:-1]
 
     @property
     def ndim(self) -> int:
+        """The number of batch dimensions: ``len(shape)``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1).ndim, rk.Quaternion.from_wxyz(np.zeros((2, 5, 4))).ndim
+        (0, 2)
+        """
         return self._q.ndim - 1
 
     @property
     def dtype(self) -> np.dtype:
+        """The components' dtype: float32 or float64.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> rk.Quaternion(1, 2, 3, 4).dtype
+        dtype('float64')
+        >>> rk.Quaternion.from_wxyz(np.ones(4, dtype=np.float32)).dtype
+        dtype('float32')
+        """
         return self._q.dtype
 
     # ------------------------------------------------------------------ helpers
@@ -174,8 +441,56 @@ class Quaternion(_rk._QuaternionBase):
 
     # ------------------------------------------------------------------ operators
     def __mul__(self, other):
-        """The Hamilton product ``self * other`` (``ij = k``), or a real scalar multiple;
-        broadcasting."""
+        """The Hamilton product ``self * other``, or a real multiple.
+
+        For quaternions ``p = (a, u)`` and ``q = (b, v)`` in scalar-vector form,
+        ``p q = (ab − u·v, a v + b u + u × v)``: associative and distributive, not
+        commutative (``ij = k = −ji``). As a matrix product it is
+        ``p.left_matrix() @ q.wxyz``. A real scalar or array scales every component.
+        Operands broadcast like NumPy.
+
+        Parameters
+        ----------
+        other : Quaternion, float or ndarray
+            A quaternion, or real numbers whose shape broadcasts with ``shape``.
+
+        Returns
+        -------
+        product : Quaternion
+            Quaternions of the broadcast shape.
+
+        Raises
+        ------
+        ValueError
+            If the shapes do not broadcast.
+
+        See Also
+        --------
+        left_matrix, right_matrix, __rmul__
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+
+        The notes' §7 product, in algebraic form and as the ordered set:
+
+        >>> p, q = rk.Quaternion(1, 2, 3, 4), rk.Quaternion(0, 5, 6, 0)
+        >>> print(p * q)
+        -28 - 19i + 26j - 3k
+        >>> (p * q).wxyz
+        array([-28., -19.,  26.,  -3.])
+        >>> bool(np.array_equal((p * q).wxyz, p.left_matrix() @ q.wxyz))
+        True
+
+        Scaling and broadcasting:
+
+        >>> print(p * 2)
+        2 + 4i + 6j + 8k
+        >>> (p * np.array([1.0, -1.0])).wxyz
+        array([[ 1.,  2.,  3.,  4.],
+               [-1., -2., -3., -4.]])
+        """
         # Replaced below the class by a C method that takes one quaternion each itself
         # and calls this for everything else.
         if type(other) is Quaternion:
@@ -195,13 +510,63 @@ class Quaternion(_rk._QuaternionBase):
 
     def __rmul__(self, other):
         # A real scalar commutes with every quaternion.
+        """A real scalar times a quaternion: ``s * q``.
+
+        A real number commutes with every quaternion, so this is ``q * s``.
+
+        Parameters
+        ----------
+        other : float or ndarray
+            Real numbers whose shape broadcasts with ``shape``.
+
+        Returns
+        -------
+        product : Quaternion
+            Quaternions of the broadcast shape.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(3 * rk.Quaternion(1, 2, 3, 4))
+        3 + 6i + 9j + 12k
+        """
         if _scalar_like(other) or isinstance(other, np.ndarray):
             s = self._real_operand(other, "*")
             return _wrap(s[..., None] * self._q)
         return NotImplemented
 
     def __truediv__(self, other):
-        """``q / s`` divides by a real; ``p / q`` is ``p * q.inv()``."""
+        """Division: ``q / s`` by a real, ``p / q = p * q.inv()`` by a quaternion.
+
+        Division by a quaternion multiplies by its inverse on the right; since the
+        product does not commute, ``q.inv() * p`` is in general different.
+
+        Parameters
+        ----------
+        other : Quaternion, float or ndarray
+            The divisor; real numbers broadcast with ``shape``.
+
+        Returns
+        -------
+        quotient : Quaternion
+            Quaternions of the broadcast shape.
+
+        Raises
+        ------
+        ZeroDivisionError
+            If a real divisor is 0.
+        ValueError
+            If a quaternion divisor is zero or not finite.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> p, q = rk.Quaternion(1, 2, 3, 4), rk.Quaternion(0, 5, 6, 0)
+        >>> print((p / 2).format(1))
+        0.5 + 1.0i + 1.5j + 2.0k
+        >>> print((p * q / q).format(6))
+        1.000000 + 2.000000i + 3.000000j + 4.000000k
+        """
         if isinstance(other, Quaternion):
             return self * other.inv()
         if _scalar_like(other) or isinstance(other, np.ndarray):
@@ -218,6 +583,26 @@ class Quaternion(_rk._QuaternionBase):
         return NotImplemented
 
     def __add__(self, other):
+        """The sum, componentwise; a real number adds to the scalar part.
+
+        Parameters
+        ----------
+        other : Quaternion, float or ndarray
+            A quaternion, or real numbers whose shape broadcasts with ``shape``.
+
+        Returns
+        -------
+        sum : Quaternion
+            Quaternions of the broadcast shape.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(1, 2, 3, 4) + rk.Quaternion(0, 5, 6, 0))
+        1 + 7i + 9j + 4k
+        >>> print(1 + rk.Quaternion.i)
+        1 + 1i + 0j + 0k
+        """
         if isinstance(other, Quaternion):
             a, b, shape = self._pair(other)
             return _wrap((a + b).reshape(shape + (4,)))
@@ -231,6 +616,26 @@ class Quaternion(_rk._QuaternionBase):
     __radd__ = __add__
 
     def __sub__(self, other):
+        """The difference, componentwise; a real number is taken from the scalar part.
+
+        Parameters
+        ----------
+        other : Quaternion, float or ndarray
+            A quaternion, or real numbers whose shape broadcasts with ``shape``.
+
+        Returns
+        -------
+        difference : Quaternion
+            Quaternions of the broadcast shape.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(1, 2, 3, 4) - rk.Quaternion(0, 5, 6, 0))
+        1 - 3i - 3j + 4k
+        >>> print(rk.Quaternion(1, 2, 3, 4) - 1)
+        0 + 2i + 3j + 4k
+        """
         if isinstance(other, Quaternion):
             a, b, shape = self._pair(other)
             return _wrap((a - b).reshape(shape + (4,)))
@@ -242,12 +647,46 @@ class Quaternion(_rk._QuaternionBase):
         return (-self) + other
 
     def __neg__(self):
+        """The negative ``-q``, every component negated.
+
+        For a unit quaternion, ``-q`` is the same rotation as ``q``.
+
+        Returns
+        -------
+        negative : Quaternion
+            Quaternions of the same shape.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(-rk.Quaternion(1, -2, 3, -4))
+        -1 + 2i - 3j + 4k
+        """
         return _wrap(-self._q)
 
     def __pos__(self):
         return _wrap(self._q.copy())
 
     def __eq__(self, other):
+        """Exact equality of all four components, elementwise.
+
+        Parameters
+        ----------
+        other : Quaternion or float
+            A quaternion, or a real number (the quaternion ``other + 0i + 0j + 0k``).
+
+        Returns
+        -------
+        equal : bool or ndarray of bool
+            A bool for single quaternions, else an array of the broadcast shape.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> i, j, k = rk.Quaternion.i, rk.Quaternion.j, rk.Quaternion.k
+        >>> i * j == k, j * i == k, i * i == -1
+        (True, False, True)
+        """
         if isinstance(other, Quaternion):
             a, b = np.broadcast_arrays(self._q, other._q)
             r = np.all(a == b, axis=-1)
@@ -265,7 +704,43 @@ class Quaternion(_rk._QuaternionBase):
     __hash__ = None
 
     def __pow__(self, t, modulus=None):
-        """``q ** t = exp(t log q)`` for a real ``t`` (scalar or array broadcasting with ``shape``)."""
+        """A real power ``q ** t = exp(t log q)``.
+
+        For a unit quaternion ``cos(θ/2) + sin(θ/2) n`` it is the rotation by ``t θ``
+        about ``n``. It uses the principal logarithm, so integer powers agree with
+        repeated products up to rounding.
+
+        Parameters
+        ----------
+        t : float or ndarray
+            The exponents, real; their shape broadcasts with ``shape``.
+        modulus : None
+            Not supported (Python's three-argument ``pow``).
+
+        Returns
+        -------
+        power : Quaternion
+            Quaternions of the broadcast shape.
+
+        See Also
+        --------
+        exp, log
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print((q ** 2).format(6))
+        -28.000000 + 4.000000i + 6.000000j + 8.000000k
+        >>> print(q * q)
+        -28 + 4i + 6j + 8k
+
+        ``i`` is the half turn about x, and its square root the quarter turn:
+
+        >>> print((rk.Quaternion.i ** 0.5).format(6))
+        0.707107 + 0.707107i + 0.000000j + 0.000000k
+        """
         if modulus is not None:
             return NotImplemented
         if not (_scalar_like(t) or isinstance(t, np.ndarray)):
@@ -276,7 +751,34 @@ class Quaternion(_rk._QuaternionBase):
 
     # ------------------------------------------------------------------ algebra
     def conj(self) -> "Quaternion":
-        """The conjugate ``w − x i − y j − z k``."""
+        """The conjugate ``w − x i − y j − z k``.
+
+        The vector part is negated. ``q q* = |q|²`` is real, and
+        ``(p q)* = q* p*``. For a unit quaternion the conjugate is the inverse, the
+        inverse rotation. ``conjugate`` is the same method.
+
+        Returns
+        -------
+        conjugate : Quaternion
+            Quaternions of the same shape.
+
+        See Also
+        --------
+        inv
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> print(q.conj())
+        1 - 2i - 3j - 4k
+
+        The notes' §6, a complex number times its conjugate:
+
+        >>> c = rk.Quaternion(35.3, 2.718)
+        >>> print((c * c.conj()).format(6))
+        1253.477524 + 0.000000i + 0.000000j + 0.000000k
+        """
         a = self._q
         if a.ndim <= 2:
             return _rk.quat_conj(a, Quaternion)
@@ -285,61 +787,382 @@ class Quaternion(_rk._QuaternionBase):
     conjugate = conj
 
     def norm(self) -> np.ndarray:
-        """``|q|``, computed without overflow; shape ``self.shape``."""
+        """The norm ``|q| = sqrt(w² + x² + y² + z²)``.
+
+        Computed with scaling, so it neither overflows nor underflows where the
+        result is representable.
+
+        Returns
+        -------
+        norm : float or ndarray
+            A NumPy float for a single quaternion, else an array of shape ``shape``.
+
+        See Also
+        --------
+        norm2, normalized
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(1, 2, 2, 4).norm())
+        5.0
+        >>> import numpy as np
+        >>> bool(np.isclose(rk.Quaternion(3e200, 4e200).norm(), 5e200))   # the squares overflow
+        True
+        """
         r = self._unary(_rk.quat_norm, 1)
         return r[()] if r.ndim == 0 else r
 
     def norm2(self) -> np.ndarray:
-        """``|q|² = q q*``, summed ``((x² + y²) + z²) + w²`` in f64 and rounded once."""
+        """The squared norm ``|q|² = q q* = w² + x² + y² + z²``.
+
+        Summed in float64 and rounded once (also for float32 data).
+
+        Returns
+        -------
+        norm2 : float or ndarray
+            A NumPy float for a single quaternion, else an array of shape ``shape``.
+
+        See Also
+        --------
+        norm
+
+        Examples
+        --------
+        >>> import rotkit as rk
+
+        The notes' §9 quaternion has ``q q* = 20.246972`` (the notes round to 20.25):
+
+        >>> q = rk.Quaternion(-3.14, 2.718, 1.618, -0.618)
+        >>> print(q.norm2().round(7))
+        20.246972
+        """
         r = self._unary(_rk.quat_norm2, 1)
         return r[()] if r.ndim == 0 else r
 
     def dot(self, other: "Quaternion") -> np.ndarray:
-        """The Euclidean dot product of the 4-vectors, broadcasting."""
+        """The Euclidean dot product of the 4-vectors, ``w₁w₂ + x₁x₂ + y₁y₂ + z₁z₂``.
+
+        For unit quaternions it is ``cos(θ/2)`` of the angle ``θ`` between the
+        rotations (up to sign), the scalar part of ``p* q``.
+
+        Parameters
+        ----------
+        other : Quaternion
+            Quaternions whose shape broadcasts with ``shape``.
+
+        Returns
+        -------
+        dot : float or ndarray
+            A NumPy float for single quaternions, else an array of the broadcast
+            shape.
+
+        Raises
+        ------
+        TypeError
+            If `other` is not a ``Quaternion``.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> p, q = rk.Quaternion(1, 2, 3, 4), rk.Quaternion(0, 5, 6, 0)
+        >>> print(p.dot(q))
+        28.0
+        >>> print((p.conj() * q).scalar)
+        28.0
+        """
         if not isinstance(other, Quaternion):
             raise TypeError(f"other must be a Quaternion, got {type(other).__name__}")
         a, b, shape = self._pair(other)
         return _rk.quat_dot(a, b).reshape(shape)[()]
 
     def inv(self) -> "Quaternion":
-        """``q⁻¹ = q*/|q|²``; ValueError for a zero or non-finite quaternion."""
+        """The inverse ``q⁻¹ = q* / |q|²``.
+
+        ``q q⁻¹ = q⁻¹ q = 1``. The notes' §9 prints ``q* / |q|``, which is wrong:
+        it gives ``q q⁻¹ = |q|`` (see docs/errata.md). ``inverse`` is the same method.
+
+        Returns
+        -------
+        inverse : Quaternion
+            Quaternions of the same shape.
+
+        Raises
+        ------
+        ValueError
+            If a quaternion is zero or not finite.
+
+        See Also
+        --------
+        conj, __truediv__
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(-3.14, 2.718, 1.618, -0.618)
+        >>> print(q.inv().format(8))
+        -0.15508492 - 0.13424230i - 0.07991318j + 0.03052308k
+        >>> print((q * q.inv()).format(7))
+        1.0000000 + 0.0000000i + 0.0000000j + 0.0000000k
+        >>> print(rk.Quaternion.i.inv())
+        0 - 1i + 0j + 0k
+        """
         return _wrap(self._unary(_rk.quat_inverse))
 
     inverse = inv
 
     def normalized(self) -> "Quaternion":
-        """``q/|q|``; ValueError for a zero or non-finite quaternion."""
+        """The unit quaternion ``q / |q|``.
+
+        Returns
+        -------
+        unit : Quaternion
+            Quaternions of the same shape, of norm 1.
+
+        Raises
+        ------
+        ValueError
+            If a quaternion is zero or not finite.
+
+        See Also
+        --------
+        norm, to_rotation
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(0, 3, 0, 4).normalized().format(6))
+        0.000000 + 0.600000i + 0.000000j + 0.800000k
+        >>> try:
+        ...     rk.Quaternion(0).normalized()
+        ... except ValueError as err:
+        ...     print(err)
+        q[0]: ...zero norm...
+        """
         return _wrap(self._unary(_rk.quat_normalize))
 
     def exp(self) -> "Quaternion":
-        """``e^q = e^w (cos|v| + sin|v| v/|v|)``."""
+        """The exponential ``e^q = e^w (cos|v| + sin|v| v/|v|)``.
+
+        The quaternion form of Euler's formula (the notes §4, §10): for a unit
+        vector ``n``, ``e^{θ n} = cos θ + n sin θ``, and ``e^{(θ/2) n}`` is the
+        rotation by ``θ`` about ``n``. Accurate for tiny ``|v|`` (no 0/0).
+
+        Returns
+        -------
+        exp : Quaternion
+            Quaternions of the same shape.
+
+        See Also
+        --------
+        log, __pow__
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+
+        Euler's formula, ``e^{iπ/6} = cos 30° + i sin 30°``:
+
+        >>> print(rk.Quaternion(0, np.pi / 6).exp().format(8))
+        0.86602540 + 0.50000000i + 0.00000000j + 0.00000000k
+
+        ``e^{(θ/2) n}`` is the rotation by ``θ`` about ``n`` (here 90° about z):
+
+        >>> q = rk.Quaternion(0, 0, 0, np.pi / 4).exp()
+        >>> q.to_rotation().as_rotvec(degrees=True).round(6)
+        array([ 0.,  0., 90.])
+        """
         return _wrap(self._unary(_rk.quat_exp))
 
     def log(self) -> "Quaternion":
-        """The principal logarithm ``ln|q| + atan2(|v|, w) v/|v|``."""
+        """The principal logarithm ``ln|q| + atan2(|v|, w) v/|v|``.
+
+        ``exp(log q)`` gives back ``q``, and ``log(exp p)`` gives back ``p`` when the
+        vector part of ``p`` is shorter than π. For a negative real ``q`` (``v = 0``,
+        ``w < 0``) the vector part is taken along ``i``; the log of 0 has the scalar
+        part ``-inf``.
+
+        Returns
+        -------
+        log : Quaternion
+            Quaternions of the same shape.
+
+        See Also
+        --------
+        exp, __pow__
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> print(rk.Quaternion(-1).log().format(6))
+        0.000000 + 3.141593i + 0.000000j + 0.000000k
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> bool(np.allclose(q.log().exp().wxyz, q.wxyz))
+        True
+
+        The log of a unit quaternion is half its rotation vector:
+
+        >>> r = rk.Rotation.from_rotvec([0.3, -0.2, 0.5])
+        >>> (2 * r.as_quaternion().log()).vector.round(6)
+        array([ 0.3, -0.2,  0.5])
+        """
         return _wrap(self._unary(_rk.quat_log))
 
     def left_matrix(self) -> np.ndarray:
-        """``L(q)``, shape ``(..., 4, 4)``: ``L(p) @ q.wxyz == (p*q).wxyz``."""
+        """The 4×4 matrix ``L(q)`` of multiplication by ``q`` on the left.
+
+        ``L(p) @ q.wxyz == (p * q).wxyz``: the notes' matrix form of the product
+        (§8). ``L(i)``, ``L(j)`` and ``L(k)`` square to ``-I`` (§8.1).
+
+        Returns
+        -------
+        matrix : ndarray, shape (..., 4, 4)
+            ``shape + (4, 4)``, acting on ``w, x, y, z`` columns.
+
+        See Also
+        --------
+        right_matrix
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+
+        The notes' §8 example:
+
+        >>> p, q = rk.Quaternion(3, -7, 2, -2), rk.Quaternion(-23, 0, 24, 8)
+        >>> p.left_matrix()
+        array([[ 3.,  7., -2.,  2.],
+               [-7.,  3.,  2.,  2.],
+               [ 2., -2.,  3.,  7.],
+               [-2., -2., -7.,  3.]])
+        >>> p.left_matrix() @ q.wxyz
+        array([-101.,  225.,   82.,  -98.])
+        >>> L = rk.Quaternion.i.left_matrix()
+        >>> bool(np.array_equal(L @ L, -np.eye(4)))
+        True
+        """
         return self._unary(_rk.quat_left_matrix, 16).reshape(self.shape + (4, 4))
 
     def right_matrix(self) -> np.ndarray:
-        """``R(q)``, shape ``(..., 4, 4)``: ``R(q) @ p.wxyz == (p*q).wxyz``."""
+        """The 4×4 matrix ``R(q)`` of multiplication by ``q`` on the right.
+
+        ``R(q) @ p.wxyz == (p * q).wxyz``. Left and right multiplications commute:
+        ``L(p) R(q) == R(q) L(p)``.
+
+        Returns
+        -------
+        matrix : ndarray, shape (..., 4, 4)
+            ``shape + (4, 4)``, acting on ``w, x, y, z`` columns.
+
+        See Also
+        --------
+        left_matrix
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> p, q = rk.Quaternion(3, -7, 2, -2), rk.Quaternion(-23, 0, 24, 8)
+        >>> q.right_matrix() @ p.wxyz
+        array([-101.,  225.,   82.,  -98.])
+        >>> bool(np.allclose(p.left_matrix() @ q.right_matrix(), q.right_matrix() @ p.left_matrix()))
+        True
+        """
         return self._unary(_rk.quat_right_matrix, 16).reshape(self.shape + (4, 4))
 
     def to_rotation(self):
-        """The rotation of ``q/|q|`` as a :class:`rotkit.Rotation`; ValueError on zero or non-finite."""
+        """The rotation of ``q / |q|``, as a :class:`rotkit.Rotation`.
+
+        The quaternion is normalized first, so any non-zero ``q`` is a rotation, the
+        one ``v ↦ q v q⁻¹``.
+
+        Returns
+        -------
+        rotation : Rotation
+            Rotations of shape ``shape``.
+
+        Raises
+        ------
+        ValueError
+            If a quaternion is zero or not finite.
+
+        See Also
+        --------
+        Rotation.as_quaternion, normalized
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> r = rk.Quaternion(1, 0, 0, 1).to_rotation()       # 1 + k: 90° about z
+        >>> r.as_euler("zyx", degrees=True).round(6)
+        array([90.,  0.,  0.])
+        >>> r.apply([1, 0, 0]).round(6)
+        array([0., 1., 0.])
+        """
         from .rotation import Rotation
 
         return Rotation.from_quat(self._q, scalar_first=True)
 
     # ------------------------------------------------------------------ container
     def __len__(self) -> int:
+        """The length of the first batch axis.
+
+        Returns
+        -------
+        length : int
+            ``shape[0]``.
+
+        Raises
+        ------
+        TypeError
+            For a single quaternion.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> len(rk.Quaternion.from_wxyz(np.zeros((3, 4))))
+        3
+        """
         if self._q.ndim == 1:
             raise TypeError("a single Quaternion has no len()")
         return self._q.shape[0]
 
     def __getitem__(self, idx) -> "Quaternion":
+        """The quaternions at an index, slice or mask, as a new ``Quaternion``.
+
+        Indexing works as on a NumPy array of shape ``shape``; the components are
+        never indexed. The result is a copy.
+
+        Parameters
+        ----------
+        idx : int, slice, array_like of int or bool, or tuple of them
+            Indices into the batch axes.
+
+        Returns
+        -------
+        quaternion : Quaternion
+            The selected quaternions.
+
+        Raises
+        ------
+        TypeError
+            For a single quaternion.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion.from_wxyz(np.arange(12.0).reshape(3, 4))
+        >>> print(q[1])
+        4 + 5i + 6j + 7k
+        >>> q[1:].wxyz
+        array([[ 4.,  5.,  6.,  7.],
+               [ 8.,  9., 10., 11.]])
+        """
         if self._q.ndim == 1:
             raise TypeError("a single Quaternion cannot be indexed")
         if isinstance(idx, tuple):
@@ -347,12 +1170,47 @@ class Quaternion(_rk._QuaternionBase):
         return _wrap(np.ascontiguousarray(self._q[idx]))
 
     def __iter__(self):
+        """Iterate over the quaternions along the first batch axis.
+
+        Yields
+        ------
+        quaternion : Quaternion
+            ``self[0]``, ``self[1]``, …
+
+        Raises
+        ------
+        TypeError
+            For a single quaternion.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> for q in rk.Quaternion.from_wxyz([[1, 2, 3, 4], [0, 5, 6, 0]]):
+        ...     print(q)
+        1 + 2i + 3j + 4k
+        0 + 5i + 6j + 0k
+        """
         if self._q.ndim == 1:
             raise TypeError("a single Quaternion is not iterable")
         for i in range(len(self)):
             yield self[i]
 
     def copy(self) -> "Quaternion":
+        """A copy, with its own array of components.
+
+        Returns
+        -------
+        copy : Quaternion
+            Quaternions equal to these.
+
+        Examples
+        --------
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(1, 2, 3, 4)
+        >>> c = q.copy()
+        >>> c == q, c is q
+        (True, False)
+        """
         return _wrap(self._q.copy())
 
     def __copy__(self):
@@ -371,7 +1229,32 @@ class Quaternion(_rk._QuaternionBase):
         return "[" + ", ".join(str(q) for q in self) + "]"
 
     def format(self, precision: int | None = None) -> str:
-        """The algebraic form with ``precision`` digits after the point."""
+        """The algebraic form ``w + xi + yj + zk`` with a fixed number of decimals.
+
+        Every component is written with `precision` digits after the point, and the
+        signs join the terms. A batch is written as a bracketed list.
+
+        Parameters
+        ----------
+        precision : int, optional
+            Digits after the decimal point. Default None: each component in the
+            shortest form that reads back exactly (``0.1``, ``2``).
+
+        Returns
+        -------
+        text : str
+            The formatted quaternion(s).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> q = rk.Quaternion(-3.14, 2.718, 1.618, -0.618)
+        >>> print(q.inv().format(4))
+        -0.1551 - 0.1342i - 0.0799j + 0.0305k
+        >>> print(rk.Quaternion(0, np.pi / 6).exp().format(3))
+        0.866 + 0.500i + 0.000j + 0.000k
+        """
         if self._q.ndim != 1:
             return "[" + ", ".join(q.format(precision) for q in self) + "]"
         return _rk.quat_format(*map(float, self._q), precision)
