@@ -1,8 +1,25 @@
-"""Interpolation of 3D rotations: ``Slerp`` and ``RotationSpline`` (scipy's API and
-results), and the functions ``nlerp`` and ``squad``.
+"""Interpolation of 3D rotations: ``Slerp``, ``RotationSpline``, ``nlerp`` and ``squad``.
 
-Input checking and reshaping only; the interpolation formulas are in the Rust core
+- :class:`Slerp` turns between keyframes at a constant rate about a fixed axis
+  on each segment (scipy's ``Slerp``, the same results);
+- :class:`RotationSpline` passes through the keyframes with continuous angular
+  rate and acceleration (scipy's ``RotationSpline``, the same results);
+- :func:`nlerp` normalizes the linear interpolation of two quaternions, cheaper
+  than slerp but not at a constant rate;
+- :func:`squad` is Shoemake's spherical quadrangle interpolation through
+  keyframes, with a continuous angular rate.
+
+For two rotations, :meth:`Rotation.slerp` interpolates directly. This module
+checks inputs and shapes; the formulas are in the Rust core
 (``rotkit::so3::spline``, ``rotkit::so3::UnitQuaternion::{slerp, nlerp}``).
+
+Examples
+--------
+>>> import numpy as np
+>>> import rotkit as rk
+>>> keys = rk.Rotation.from_euler("z", [[0], [90]], degrees=True)
+>>> np.degrees(rk.Slerp([0, 1], keys)([0.25, 0.5]).magnitude()).round(6)
+array([22.5, 45. ])
 """
 
 from __future__ import annotations
@@ -46,25 +63,71 @@ def _query(times, dtype):
 
 
 class Slerp:
-    """Spherical linear interpolation of rotations between keyframes (scipy's ``Slerp``).
+    """Spherical linear interpolation of rotations between keyframes.
 
-    Between consecutive keyframes the rotation turns about a fixed axis at a constant
-    angular velocity, the shorter way: ``r(t) = qᵢ · exp(α ρᵢ)``, ``ρᵢ = log(qᵢ⁻¹ qᵢ₊₁)``,
-    ``α = (t − tᵢ)/(tᵢ₊₁ − tᵢ)``.
+    Between consecutive keyframes the rotation turns about a fixed axis at a
+    constant angular rate, the shorter way round: for ``t`` in
+    ``[tᵢ, tᵢ₊₁]``, ``r(t) = rᵢ * Rotation.from_rotvec(α ρᵢ)`` with
+    ``ρᵢ = (rᵢ.inv() * rᵢ₊₁).as_rotvec()`` and ``α = (t − tᵢ)/(tᵢ₊₁ − tᵢ)``.
+    The path is continuous and passes through every keyframe; the angular rate
+    jumps at the keyframes (see :class:`RotationSpline` for a smooth one). The
+    interface and the results are scipy's ``Slerp``.
 
     Parameters
     ----------
     times : array_like, shape (N,)
-        Strictly increasing keyframe times, N ≥ 2.
+        The keyframe times, strictly increasing, N ≥ 2.
     rotations : Rotation, shape (N,)
-        The keyframes.
+        The keyframe rotations, a 1-D batch of N.
+
+    Attributes
+    ----------
+    times : ndarray, shape (N,)
+        The keyframe times (in the rotations' dtype).
+    timedelta : ndarray, shape (N - 1,)
+        The lengths of the segments.
+    rotations : Rotation, shape (N - 1,)
+        The rotation at the start of each segment.
+    rotvecs : ndarray, shape (N - 1, 3)
+        The rotation vector ``ρᵢ`` of each segment.
+
+    Raises
+    ------
+    TypeError
+        If `rotations` is not a ``Rotation``.
+    ValueError
+        If there are fewer than 2 rotations or they are not a 1-D batch, `times`
+        is not 1-D, does not have one entry per rotation, or is not strictly
+        increasing.
+
+    See Also
+    --------
+    Rotation.slerp : the slerp of two rotations, at any parameter.
+    RotationSpline : interpolation with a continuous angular rate.
 
     Examples
     --------
+    >>> import numpy as np
     >>> import rotkit as rk
-    >>> s = rk.Slerp([0, 1], rk.Rotation.from_euler("z", [0, 90], degrees=True))
-    >>> s(0.5).as_euler("zyx", degrees=True).round(6)
-    array([45.,  0.,  0.])
+
+    Keyframes at 0°, 90° and 180° about z at the times 0, 1 and 3: each segment
+    turns at its own constant rate:
+
+    >>> keys = rk.Rotation.from_euler("z", [[0], [90], [180]], degrees=True)
+    >>> slerp = rk.Slerp([0, 1, 3], keys)
+    >>> slerp([0, 0.5, 1, 2, 3]).as_rotvec(degrees=True).round(6)
+    array([[  0.,   0.,   0.],
+           [  0.,   0.,  45.],
+           [  0.,   0.,  90.],
+           [  0.,   0., 135.],
+           [  0.,   0., 180.]])
+
+    On each segment it is the slerp of the two keyframes:
+
+    >>> keys = rk.Rotation.from_euler("ZYX", [[0, 0, 0], [68, 122, 248], [10, 20, 30]], degrees=True)
+    >>> slerp = rk.Slerp([0, 2, 3], keys)
+    >>> bool(slerp(0.5).approx_equal(keys[0].slerp(keys[1], 0.25)))
+    True
     """
 
     def __init__(self, times, rotations):
@@ -76,27 +139,105 @@ class Slerp:
         self.rotations = _wrap(q[:-1].copy())
 
     def __call__(self, times) -> Rotation:
-        """The interpolated rotations at ``times`` (scalar or 1-D), which must lie in
-        ``[times[0], times[-1]]``."""
+        """The interpolated rotations at `times`.
+
+        Parameters
+        ----------
+        times : float or array_like, shape (M,)
+            The times, within ``[times[0], times[-1]]`` of the keyframes (both
+            included).
+
+        Returns
+        -------
+        rotation : Rotation
+            A single rotation for a scalar `times`, else a batch of M.
+
+        Raises
+        ------
+        ValueError
+            If `times` has more than one dimension or lies outside the keyframes'
+            range.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> keys = rk.Rotation.from_euler("x", [[0], [60]], degrees=True)
+        >>> slerp = rk.Slerp([0, 3], keys)
+        >>> print(np.degrees(slerp(1).magnitude()).round(6))
+        20.0
+        >>> slerp([1, 2]).shape
+        (2,)
+        """
         single, t = _query(times, self._q.dtype)
         out = _rk.so3_slerp_eval(self.times.reshape(-1, 1), self._q, self.rotvecs, t)
         return _wrap(out[0] if single else out)
 
 
 class RotationSpline:
-    """Interpolation of rotations with continuous angular rate and acceleration
-    (scipy's ``RotationSpline``).
+    """Interpolation of rotations with continuous angular rate and acceleration.
 
-    On each segment the rotation vector relative to the segment's first keyframe is
-    a cubic in time; the angular rates at the interior keyframes are solved for so
-    that the angular acceleration is continuous (Mayorov's method, as scipy). Times
-    outside ``[times[0], times[-1]]`` extrapolate the end pieces, as scipy does.
+    On each segment the rotation vector relative to the segment's first keyframe
+    is a cubic in time, and the angular rates at the keyframes are solved for so
+    that the angular acceleration is continuous, as a cubic spline does for
+    numbers (Mayorov's method, as scipy). The path passes through the keyframes.
+    Times outside ``[times[0], times[-1]]`` extrapolate the end pieces. The
+    interface and the results are scipy's ``RotationSpline``.
 
     Parameters
     ----------
     times : array_like, shape (N,)
-        Strictly increasing keyframe times, N ≥ 2.
+        The keyframe times, strictly increasing, N ≥ 2.
     rotations : Rotation, shape (N,)
+        The keyframe rotations, a 1-D batch of N.
+
+    Attributes
+    ----------
+    times : ndarray, shape (N,)
+        The keyframe times (in the rotations' dtype).
+    rotations : Rotation, shape (N,)
+        The keyframes.
+
+    Raises
+    ------
+    TypeError
+        If `rotations` is not a ``Rotation``.
+    ValueError
+        If there are fewer than 2 rotations or they are not a 1-D batch, or
+        `times` is not 1-D, does not have one entry per rotation, or is not
+        strictly increasing.
+
+    See Also
+    --------
+    Slerp : piecewise constant angular rate.
+    squad : a continuous angular rate, by quaternion construction.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotkit as rk
+
+    Keyframes that turn 30° about z per time unit give a constant angular rate of
+    30° per unit and no acceleration:
+
+    >>> keys = rk.Rotation.from_euler("z", [[0], [30], [60], [90]], degrees=True)
+    >>> spline = rk.RotationSpline([0, 1, 2, 3], keys)
+    >>> np.degrees(spline([0.5, 2.5], 1)).round(6)
+    array([[ 0.,  0., 30.],
+           [ 0.,  0., 30.]])
+    >>> bool(np.allclose(spline([0.5, 2.5], 2), 0))
+    True
+
+    With general keyframes the spline still passes through each of them:
+
+    >>> times = [0, 10, 20, 40]
+    >>> angles = [[-10, 20, 30], [0, 15, 40], [-30, 45, 30], [20, 45, 90]]
+    >>> keys = rk.Rotation.from_euler("XYZ", angles, degrees=True)
+    >>> spline = rk.RotationSpline(times, keys)
+    >>> spline(times).approx_equal(keys)
+    array([ True,  True,  True,  True])
+    >>> spline(15).as_euler("XYZ", degrees=True).round(6)
+    array([-14.270144,  28.158603,  32.395845])
     """
 
     def __init__(self, times, rotations):
@@ -114,8 +255,40 @@ class RotationSpline:
         self.rotations = rotations
 
     def __call__(self, times, order: int = 0):
-        """Rotations (``order=0``), angular rates in rad per time unit (``order=1``,
-        shape (..., 3)) or angular accelerations (``order=2``) at ``times``."""
+        """The rotations, angular rates or angular accelerations at `times`.
+
+        Parameters
+        ----------
+        times : float or array_like, shape (M,)
+            The times; outside the keyframes' range the end pieces are extrapolated.
+        order : {0, 1, 2}, optional
+            0 (default) for the rotations, 1 for the angular rates, 2 for the
+            angular accelerations.
+
+        Returns
+        -------
+        result : Rotation or ndarray
+            For ``order=0`` a Rotation (single for a scalar `times`, else M of
+            them); for ``order`` 1 or 2 an array of shape ``(3,)`` or ``(M, 3)``, in
+            radians per time unit (squared), expressed in the turning body's frame
+            (as scipy's).
+
+        Raises
+        ------
+        ValueError
+            If `order` is not 0, 1 or 2, or `times` has more than one dimension.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> keys = rk.Rotation.from_euler("x", [[0], [90], [180]], degrees=True)
+        >>> spline = rk.RotationSpline([0, 1, 2], keys)
+        >>> spline(1.5).as_rotvec(degrees=True).round(6)
+        array([135.,   0.,   0.])
+        >>> np.degrees(spline(1.5, order=1)).round(6)
+        array([90.,  0.,  0.])
+        """
         if isinstance(order, bool) or order not in (0, 1, 2):
             raise ValueError(f"`order` must be 0, 1 or 2, got {order!r}.")
         single, t = _query(times, self._q.dtype)
@@ -146,21 +319,116 @@ def _pairwise(a: Rotation, b: Rotation, t, normalized_linear: bool) -> Rotation:
 
 
 def nlerp(a: Rotation, b: Rotation, t) -> Rotation:
-    """Normalized linear interpolation ``(a(1 − t) + b t)/|·|`` of quaternions, along the
-    shorter arc, elementwise (``a``, ``b``, ``t`` broadcast). Same end points as slerp,
-    cheaper, but the angle is not linear in ``t``."""
+    """Normalized linear interpolation of rotations.
+
+    ``nlerp(a, b, t)`` is the rotation of the quaternion ``(1 − t) qa + t qb``
+    normalized, with ``qb`` negated where needed so that the path takes the
+    shorter arc. It has slerp's end points and path (the same great arc) but not
+    its constant rate: the angle is slerp's at ``t`` = 0, ½ and 1, and in between
+    it turns slower near the ends and faster in the middle, the more so the
+    farther apart ``a`` and ``b`` are. It is cheaper than slerp and often good
+    enough for nearby rotations.
+
+    Parameters
+    ----------
+    a : Rotation
+        The start rotations (``t = 0``).
+    b : Rotation
+        The end rotations (``t = 1``).
+    t : float or array_like
+        The interpolation parameters. `a`, `b` and `t` broadcast together.
+
+    Returns
+    -------
+    rotation : Rotation
+        Rotations of the broadcast shape.
+
+    Raises
+    ------
+    TypeError
+        If `a` or `b` is not a ``Rotation``.
+    ValueError
+        If the shapes do not broadcast.
+
+    See Also
+    --------
+    Rotation.slerp
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotkit as rk
+    >>> a = rk.Rotation.identity()
+    >>> b = rk.Rotation.from_euler("z", 90, degrees=True)
+    >>> np.degrees(rk.nlerp(a, b, [0.25, 0.5]).magnitude()).round(6)
+    array([21.598161, 45.      ])
+
+    The quarter point by the formula, ``2 atan2(t sin 45°, 1 − t + t cos 45°)``
+    (slerp gives 22.5°):
+
+    >>> t, h = 0.25, np.radians(45)
+    >>> print(np.degrees(2 * np.arctan2(t * np.sin(h), 1 - t + t * np.cos(h))).round(6))
+    21.598161
+    """
     return _pairwise(a, b, t, True)
 
 
 def squad(times, rotations, t) -> Rotation:
     """Shoemake's spherical quadrangle interpolation through keyframes.
 
-    ``squad(h) = slerp(slerp(qᵢ, qᵢ₊₁, h), slerp(sᵢ, sᵢ₊₁, h), 2h(1 − h))`` on the segment
-    holding ``t``, with ``h`` the fraction of the segment and the control points
-    ``sᵢ = qᵢ exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4)`` (``s₀ = q₀``, ``s_{N−1} = q_{N−1}``).
-    It passes through the keyframes with a continuous angular rate; with two keyframes
-    it is slerp. ``times`` and ``rotations`` are checked as for :class:`Slerp`, and ``t``
-    must lie in ``[times[0], times[-1]]``.
+    On the segment ``[tᵢ, tᵢ₊₁]`` holding ``t``, with ``h`` the fraction of the
+    segment,
+    ``squad(h) = slerp(slerp(qᵢ, qᵢ₊₁, h), slerp(sᵢ, sᵢ₊₁, h), 2h(1 − h))``,
+    with the control points
+    ``sᵢ = qᵢ exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4)`` (and ``s₀ = q₀``,
+    ``s_{N−1} = q_{N−1}``). It passes through the keyframes with a continuous
+    angular rate; with two keyframes it is slerp.
+
+    Parameters
+    ----------
+    times : array_like, shape (N,)
+        The keyframe times, strictly increasing, N ≥ 2.
+    rotations : Rotation, shape (N,)
+        The keyframe rotations, a 1-D batch of N.
+    t : float or array_like, shape (M,)
+        The times to evaluate, within ``[times[0], times[-1]]``.
+
+    Returns
+    -------
+    rotation : Rotation
+        A single rotation for a scalar `t`, else a batch of M.
+
+    Raises
+    ------
+    TypeError
+        If `rotations` is not a ``Rotation``.
+    ValueError
+        If the keyframes are invalid (as for :class:`Slerp`), or `t` has more
+        than one dimension or lies outside the keyframes' range.
+
+    See Also
+    --------
+    Slerp, RotationSpline
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotkit as rk
+
+    Keyframes evenly spaced about one axis make every control point its keyframe,
+    and squad turns at a constant rate:
+
+    >>> keys = rk.Rotation.from_euler("z", [[0], [90], [180]], degrees=True)
+    >>> rk.squad([0, 1, 2], keys, [0.5, 1, 1.5]).as_rotvec(degrees=True).round(6)
+    array([[  0.,   0.,  45.],
+           [  0.,   0.,  90.],
+           [  0.,   0., 135.]])
+
+    With two keyframes squad is slerp:
+
+    >>> a, b = rk.Rotation.from_rotvec([[0, 0, 0], [0.3, -0.2, 0.5]])
+    >>> bool(rk.squad([0, 1], rk.Rotation.concatenate([a, b]), 0.3).approx_equal(a.slerp(b, 0.3)))
+    True
     """
     q, kt = _keyframes(rotations, times, "squad")
     kt = kt.reshape(-1, 1)
