@@ -343,8 +343,8 @@ class Rotation(_rk._RotationBase):
         ------
         ValueError
             If `matrix` does not have shape ``(..., 3, 3)``, has non-finite entries, or
-            a determinant ``<= 0`` (a reflection or a singular matrix, which no
-            rotation is near).
+            a determinant ``<= 0`` (a reflection or a singular matrix, whose nearest
+            orthogonal matrix is not a rotation).
 
         See Also
         --------
@@ -1080,7 +1080,7 @@ class Rotation(_rk._RotationBase):
 
         The MRP of a rotation by ``θ`` about the unit axis ``n`` is ``n tan(θ/4)``. Of
         the two MRPs of each rotation this returns the one of norm at most 1 (angle in
-        ``[0, π]``), ``(x, y, z)/(1 + |w|)`` with the sign of ``w``.
+        ``[0, π]``): ``(x, y, z)/(1 + w)`` of the quaternion with ``w >= 0``.
 
         Returns
         -------
