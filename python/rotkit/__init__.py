@@ -7,10 +7,23 @@ Conventions (see docs/conventions.md): Hamilton product (``ij = k``); active
 rotations; ``Quaternion`` is ``w, x, y, z``; ``Rotation.from_quat``/``as_quat``
 are scalar-last like scipy unless ``scalar_first=True``; Euler sequences in upper
 case are intrinsic, lower case extrinsic; radians unless ``degrees=True``.
+
+Errors: a bad value raises :class:`RotkitError` (a ``ValueError``) or one of its
+subclasses, listed in :mod:`rotkit.exceptions`; a wrong type raises ``TypeError``.
 """
 
 from ._rotkit import get_num_threads, set_num_threads, simd_backend
-from .exceptions import GimbalLockWarning
+from .exceptions import (
+    GimbalLockWarning,
+    NonFiniteError,
+    NotARotationError,
+    NotUniqueError,
+    OutOfRangeError,
+    RotkitError,
+    SequenceError,
+    ShapeError,
+    ZeroNormError,
+)
 from .quaternion import Quaternion
 from .rotation import Rotation
 from ._interp import RotationSpline, Slerp, nlerp, squad  # issue 4
@@ -18,11 +31,19 @@ from .so2 import Rotation2D, complex_matrix
 
 __all__ = [
     "GimbalLockWarning",
+    "NonFiniteError",
+    "NotARotationError",
+    "NotUniqueError",
+    "OutOfRangeError",
     "Quaternion",
     "Rotation",
     "Rotation2D",
     "RotationSpline",
+    "RotkitError",
+    "SequenceError",
+    "ShapeError",
     "Slerp",
+    "ZeroNormError",
     "complex_matrix",
     "get_num_threads",
     "nlerp",
