@@ -169,11 +169,12 @@ def test_pickle_and_copy_round_trip_bit_exactly():
 
 # ---------------------------------------------------------------- bad input
 def test_inverse_and_normalize_of_zero_raise():
-    with pytest.raises(ValueError, match=r"q\[0\].*zero norm"):
+    # One quaternion is named without an index, a batch's by its first bad element.
+    with pytest.raises(rk.ZeroNormError, match=r"^q: .*zero norm"):
         Q(0, 0, 0, 0).inv()
-    with pytest.raises(ValueError, match=r"q\[1\].*zero norm"):
+    with pytest.raises(rk.ZeroNormError, match=r"^q\[1\]: .*zero norm"):
         Q.from_wxyz([[1, 0, 0, 0], [0, 0, 0, 0]]).normalized()
-    with pytest.raises(ValueError, match="zero norm"):
+    with pytest.raises(rk.ZeroNormError, match=r"^quat: .*zero norm"):
         Q(0, 0, 0, 0).to_rotation()
 
 
@@ -181,15 +182,15 @@ def test_inverse_and_normalize_of_zero_raise():
 def test_non_finite_components_raise_where_meaningless(bad):
     q = Q(1, bad, 0, 0)
     for op in (q.inv, q.normalized, q.to_rotation):
-        with pytest.raises(ValueError, match="non-finite"):
+        with pytest.raises(rk.NonFiniteError, match="non-finite"):
             op()
 
 
 @pytest.mark.parametrize("shape", [(3,), (5, 3), (4, 5), ()])
 def test_from_wxyz_rejects_wrong_shapes(shape):
-    with pytest.raises(ValueError, match=r"wxyz must have shape \(\.\.\., 4\)"):
+    with pytest.raises(rk.ShapeError, match=r"wxyz must have shape \(\.\.\., 4\)"):
         Q.from_wxyz(np.ones(shape))
-    with pytest.raises(ValueError, match=r"xyzw must have shape \(\.\.\., 4\)"):
+    with pytest.raises(rk.ShapeError, match=r"xyzw must have shape \(\.\.\., 4\)"):
         Q.from_xyzw(np.ones(shape))
 
 

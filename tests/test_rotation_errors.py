@@ -1,5 +1,6 @@
-"""Bad input to rotkit.Rotation raises ValueError naming the argument, what was expected
-and what came in; no input is ever mutated."""
+"""Bad input to rotkit.Rotation raises the RotkitError subclass (a ValueError) for the
+kind of problem, naming the argument, what was expected and what came in (and the index
+of the first bad element of a batch, none for a single input); no input is ever mutated."""
 
 import numpy as np
 import pytest
@@ -12,29 +13,30 @@ R = rk.Rotation
 # ------------------------------------------------------------------ quaternions
 @pytest.mark.parametrize("ctor", [R.from_quat, R], ids=["from_quat", "Rotation"])
 @pytest.mark.parametrize(
-    "quat, index, match",
+    "quat, at, cls, match",
     [
-        ([0.0, 0, 0, 0], 0, "zero norm"),
-        ([[0.0, 0, 0, 1], [0, 0, 0, 0]], 1, "zero norm"),
-        ([np.nan, 0, 0, 1], 0, "non-finite"),
-        ([[0.0, 0, 0, 1], [0, np.inf, 0, 1]], 1, "non-finite"),
+        ([0.0, 0, 0, 0], "quat", rk.ZeroNormError, "zero norm"),
+        ([[0.0, 0, 0, 1], [0, 0, 0, 0]], r"quat\[1\]", rk.ZeroNormError, "zero norm"),
+        ([[0.0, 0, 0, 0]], r"quat\[0\]", rk.ZeroNormError, "zero norm"),
+        ([np.nan, 0, 0, 1], "quat", rk.NonFiniteError, "non-finite"),
+        ([[0.0, 0, 0, 1], [0, np.inf, 0, 1]], r"quat\[1\]", rk.NonFiniteError, "non-finite"),
     ],
 )
-def test_from_quat_rejects_zero_and_non_finite(ctor, quat, index, match):
-    with pytest.raises(ValueError, match=rf"quat\[{index}\].*{match}"):
+def test_from_quat_rejects_zero_and_non_finite(ctor, quat, at, cls, match):
+    with pytest.raises(cls, match=rf"^{at}: .*{match}"):
         ctor(quat)
 
 
 @pytest.mark.parametrize("shape", [(3,), (2, 5), (4, 3)])
 def test_from_quat_rejects_wrong_shapes(shape):
-    with pytest.raises(ValueError, match=rf"`quat`.*\(\.\.\., 4\).*{shape[-1]}"):
+    with pytest.raises(rk.ShapeError, match=rf"`quat`.*\(\.\.\., 4\).*{shape[-1]}"):
         R.from_quat(np.ones(shape))
 
 
 # ------------------------------------------------------------------ matrices
 @pytest.mark.parametrize("shape", [(3,), (2, 5), (3, 4), (2, 3, 4), (4, 3)])
 def test_from_matrix_rejects_wrong_shapes(shape):
-    with pytest.raises(ValueError, match=r"`matrix`.*\(\.\.\., 3, 3\), got " + rf"\({shape[0]},"):
+    with pytest.raises(rk.ShapeError, match=r"`matrix`.*\(\.\.\., 3, 3\), got " + rf"\({shape[0]},"):
         R.from_matrix(np.ones(shape))
 
 
@@ -50,42 +52,44 @@ def test_from_matrix_rejects_wrong_shapes(shape):
     ],
 )
 def test_from_matrix_rejects_reflections_and_singular(m, what):
-    with pytest.raises(ValueError, match=r"matrix\[0\].*determinant"):
+    # A single matrix is named `matrix[0]` for now, like the compiled fast path's
+    # (rotation.py's from_matrix says why).
+    with pytest.raises(rk.NotARotationError, match=r"matrix\[0\].*determinant"):
         R.from_matrix(m)
     batch = np.stack([np.eye(3), m])
-    with pytest.raises(ValueError, match=r"matrix\[1\].*determinant"):
+    with pytest.raises(rk.NotARotationError, match=r"matrix\[1\].*determinant"):
         R.from_matrix(batch)
 
 
 def test_from_matrix_rejects_non_finite():
     m = np.eye(3)
     m[1, 2] = np.nan
-    with pytest.raises(ValueError, match=r"matrix\[0\].*non-finite"):
+    with pytest.raises(rk.NonFiniteError, match=r"matrix\[0\].*non-finite"):
         R.from_matrix(m)
 
 
 # ------------------------------------------------------------------ Euler sequences
 @pytest.mark.parametrize("seq", ["XYX ", "xyZ", "abc", "", "XYZX", "xxy", "ZZ", "x y"])
 def test_from_euler_rejects_bad_sequences(seq):
-    with pytest.raises(ValueError, match=r"^seq: seq must be 1 to 3 letters from 'xyz'.*'XYZ'") as e:
+    with pytest.raises(rk.SequenceError, match=r"^seq: seq must be 1 to 3 letters from 'xyz'.*'XYZ'") as e:
         R.from_euler(seq, [0.1, 0.2, 0.3][: max(1, min(3, len(seq)))])
     assert f'got "{seq}"' in str(e.value)
 
 
 @pytest.mark.parametrize("seq", ["XYX ", "xyZ", "abc"])
 def test_as_euler_rejects_bad_sequences(seq):
-    with pytest.raises(ValueError, match=r"^seq: .*xyz.*got"):
+    with pytest.raises(rk.SequenceError, match=r"^seq: .*xyz.*got"):
         R.identity().as_euler(seq)
 
 
 @pytest.mark.parametrize("seq", ["X", "xy"])
 def test_as_euler_needs_three_axes(seq):
-    with pytest.raises(ValueError, match=r"Expected 3 axes in `seq`"):
+    with pytest.raises(rk.SequenceError, match=r"Expected 3 axes in `seq`"):
         R.identity().as_euler(seq)
 
 
 def test_from_euler_rejects_angle_count_mismatch():
-    with pytest.raises(ValueError, match=r"`angles`.*\(2,\).*'xyz' \(3 axes\)"):
+    with pytest.raises(rk.ShapeError, match=r"`angles`.*\(2,\).*'xyz' \(3 axes\)"):
         R.from_euler("xyz", [0.1, 0.2])
 
 
@@ -98,8 +102,10 @@ def test_from_euler_rejects_angle_count_mismatch():
     ],
 )
 def test_constructors_reject_non_finite(ctor, arg, name):
-    with pytest.raises(ValueError, match=rf"{name}\[0\].*non-finite"):
+    with pytest.raises(rk.NonFiniteError, match=rf"^{name}: .*non-finite"):
         ctor(arg)
+    with pytest.raises(rk.NonFiniteError, match=rf"^{name}\[1\]: .*non-finite"):
+        ctor([np.zeros(3), arg])
 
 
 # ------------------------------------------------------------------ apply and compose
@@ -107,25 +113,25 @@ def test_constructors_reject_non_finite(ctor, arg, name):
 def test_apply_rejects_vector_count_mismatch(n_rot, n_vec):
     r = R.random(n_rot, rng=0) if isinstance(n_rot, int) else R.random(rng=0, shape=n_rot)
     v = np.ones((n_vec, 3) if isinstance(n_vec, int) else n_vec + (3,))
-    with pytest.raises(ValueError, match=r"Cannot broadcast .* rotations to .* vectors"):
+    with pytest.raises(rk.ShapeError, match=r"Cannot broadcast .* rotations to .* vectors"):
         r.apply(v)
 
 
 @pytest.mark.parametrize("shape", [(2,), (3, 2), (4,)])
 def test_apply_rejects_wrong_vector_shapes(shape):
-    with pytest.raises(ValueError, match=r"Expected input of shape \(3,\) or \(P, 3\), got " + rf"\({shape[0]},"):
+    with pytest.raises(rk.ShapeError, match=r"Expected input of shape \(3,\) or \(P, 3\), got " + rf"\({shape[0]},"):
         R.random(rng=0).apply(np.ones(shape))
 
 
 def test_compose_rejects_count_mismatch():
-    with pytest.raises(ValueError, match=r"Cannot broadcast \(2,\) rotations in first to \(3,\) rotations"):
+    with pytest.raises(rk.ShapeError, match=r"Cannot broadcast \(2,\) rotations in first to \(3,\) rotations"):
         R.random(2, rng=0) * R.random(3, rng=1)
 
 
 def test_pow_rejects_array_and_non_finite_exponents():
-    with pytest.raises(ValueError, match="Array exponent must be a scalar"):
+    with pytest.raises(rk.ShapeError, match="Array exponent must be a scalar"):
         R.random(rng=0) ** np.array([1.0, 2.0])
-    with pytest.raises(ValueError, match="exponent n must be finite, got nan"):
+    with pytest.raises(rk.NonFiniteError, match="exponent n must be finite, got nan"):
         R.random(rng=0) ** np.nan
 
 

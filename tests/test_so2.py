@@ -94,29 +94,34 @@ def test_batches_identity_random_len_index():
 
 # ---------------------------------------------------------------- bad input
 def test_from_complex_zero_raises():
-    with pytest.raises(ValueError, match=r"z\[0\].*zero norm"):
+    # One number is named without an index, a batch's by its first bad element.
+    with pytest.raises(rk.ZeroNormError, match=r"^z: .*zero norm"):
         R2.from_complex(0)
-    with pytest.raises(ValueError, match="non-finite"):
+    with pytest.raises(rk.ZeroNormError, match=r"^z\[1\]: .*zero norm"):
+        R2.from_complex([1j, 0])
+    with pytest.raises(rk.NonFiniteError, match="^z: .*non-finite"):
         R2.from_complex(complex(math.nan, 1))
 
 
 @pytest.mark.parametrize(
-    "m, what",
+    "m, cls, what",
     [
-        ([[1, 0], [0, -1]], "determinant"),  # reflection
-        ([[1, 1], [1, 1]], "determinant"),  # singular
-        ([[2, 0], [0, 2]], "not orthogonal"),  # scaling
-        ([[1, 1], [0, 1]], "not orthogonal"),  # shear
-        ([[math.nan, 0], [0, 1]], "non-finite"),
+        ([[1, 0], [0, -1]], rk.NotARotationError, "determinant"),  # reflection
+        ([[1, 1], [1, 1]], rk.NotARotationError, "determinant"),  # singular
+        ([[2, 0], [0, 2]], rk.NotARotationError, "not orthogonal"),  # scaling
+        ([[1, 1], [0, 1]], rk.NotARotationError, "not orthogonal"),  # shear
+        ([[math.nan, 0], [0, 1]], rk.NonFiniteError, "non-finite"),
     ],
 )
-def test_from_matrix_rejects_matrices_that_are_not_rotations(m, what):
-    with pytest.raises(ValueError, match=what):
+def test_from_matrix_rejects_matrices_that_are_not_rotations(m, cls, what):
+    with pytest.raises(cls, match=rf"^matrix: .*{what}"):
         R2.from_matrix(m)
+    with pytest.raises(cls, match=rf"^matrix\[1\]: .*{what}"):
+        R2.from_matrix([np.eye(2), m])
 
 
 def test_from_matrix_wrong_shape():
-    with pytest.raises(ValueError, match=r"matrix must have shape \(\.\.\., 2, 2\)"):
+    with pytest.raises(rk.ShapeError, match=r"matrix must have shape \(\.\.\., 2, 2\)"):
         R2.from_matrix(np.eye(3))
 
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from . import _rotkit as _rk
 from ._arrays import as_real, common_dtype, flat
+from .exceptions import NonFiniteError, OutOfRangeError, RotkitError, ShapeError
 
 __all__ = ["align_vectors", "mean", "reduce"]
 
@@ -30,9 +31,9 @@ def _norm_axis(axis, nd: int, shape) -> tuple:
     if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool):
         axis = (int(axis),)
     if not isinstance(axis, tuple) or not all(isinstance(a, (int, np.integer)) for a in axis):
-        raise ValueError("`axis` must be None, int, or tuple of ints.")
+        raise RotkitError("`axis` must be None, int, or tuple of ints.")
     if axis != () and (nd == 0 or min(axis) < -nd or max(axis) > nd - 1):
-        raise ValueError(f"axis {axis} is out of bounds for rotation with shape {shape}.")
+        raise OutOfRangeError(f"axis {axis} is out of bounds for rotation with shape {shape}.")
     return tuple(sorted({int(a) % nd for a in axis}))
 
 
@@ -40,13 +41,13 @@ def _weights(weights, shape, dtype):
     """``weights`` broadcast to the batch ``shape``, checked (scipy's messages)."""
     w = as_real(weights, "weights").astype(dtype, copy=False)
     if np.any(w < 0):
-        raise ValueError("`weights` must be non-negative.")
+        raise OutOfRangeError("`weights` must be non-negative.")
     if np.any(np.isnan(w)):
-        raise ValueError("`weights` must not contain NaN.")
+        raise NonFiniteError("`weights` must not contain NaN.")
     try:
         return np.broadcast_to(w, shape)
     except ValueError:
-        raise ValueError(
+        raise ShapeError(
             f"Expected `weights` to be broadcastable to rotation shape, got shape {w.shape} for {shape} rotations."
         ) from None
 
@@ -58,10 +59,10 @@ def _group_mean(arr: np.ndarray, k: int, weights, axis, kernel):
     if arr.ndim == 1:  # a single rotation is a batch of one
         arr, shape = arr[None, :], (1,)
         if axis not in (None, 0, -1, (), (0,), (-1,)):
-            raise ValueError(f"axis {axis} is out of bounds for rotation with shape ().")
+            raise OutOfRangeError(f"axis {axis} is out of bounds for rotation with shape ().")
         axis = None if axis != () else ()
     if 0 in shape:
-        raise ValueError("Mean of an empty rotation set is undefined.")
+        raise ShapeError("Mean of an empty rotation set is undefined.")
     nd = len(shape)
     red = _norm_axis(axis, nd, shape)
     keep = tuple(i for i in range(nd) if i not in red)
@@ -83,7 +84,7 @@ def mean(rot, weights=None, axis=None):
     The unit eigenvector of the largest eigenvalue of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley et al.
     2007), so the sign of each quaternion does not matter. ``weights`` broadcast to
     the rotations' shape and must be non-negative, not all zero. A mean that is not
-    unique (e.g. two rotations π apart, equally weighted) raises ValueError.
+    unique (e.g. two rotations π apart, equally weighted) raises NotUniqueError.
     """
     _, wrap = _rotation_cls()
     q = rot._quat
@@ -139,7 +140,7 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
     Finite weights use Davenport's q-method (the SVD solution, determinant-corrected);
     an infinite weight or a single pair uses the minimal rotation of the primary pair
     followed by the best turn about it. Degenerate data (zero vectors, all vectors
-    parallel without an infinite weight) raise ValueError.
+    parallel without an infinite weight) raise ZeroNormError or NotUniqueError.
     """
     _, wrap = _rotation_cls()
     a0 = as_real(a, "a")
@@ -148,15 +149,15 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
     a2 = np.atleast_2d(a0).astype(dt, copy=False)
     b2 = np.atleast_2d(b0).astype(dt, copy=False)
     if a2.shape[-1] != 3:
-        raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
+        raise ShapeError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
     if b2.shape[-1] != 3:
-        raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
+        raise ShapeError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
     if a2.shape != b2.shape:
-        raise ValueError(
+        raise ShapeError(
             f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
         )
     if a2.ndim > 2:
-        raise ValueError(
+        raise ShapeError(
             f"Expected inputs `a` and `b` to have shape (3,) or (N, 3), got {a0.shape} and {b0.shape} respectively."
         )
     n = a2.shape[0]
@@ -164,14 +165,15 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
     if weights is not None:
         w = as_real(weights, "weights").astype(dt, copy=False)
         if w.ndim != 1:
-            raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            raise ShapeError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
         if w.shape[0] != n:
-            raise ValueError(
+            raise ShapeError(
                 "Expected `weights` to have number of values equal to number of input vectors, "
                 f"got {w.shape[0]} values and {n} vectors."
             )
         if np.any(w < 0) or np.any(np.isnan(w)):
-            raise ValueError("`weights` may not contain negative values (or NaN)")
+            # scipy's message, for both; the class says which it was.
+            raise (NonFiniteError if np.any(np.isnan(w)) else OutOfRangeError)("`weights` may not contain negative values (or NaN)")
         w = np.ascontiguousarray(w).reshape(-1, 1)
     q, rssd, sens = _rk.so3_align_vectors(flat(a2, 3), flat(b2, 3), w, bool(return_sensitivity))
     rot = wrap(q.reshape(4))
@@ -202,16 +204,16 @@ def align_vectors_2d(a, b, weights=None):
     b2 = np.atleast_2d(b0).astype(dt, copy=False)
     for name, v, v0 in (("a", a2, a0), ("b", b2, b0)):
         if v.ndim != 2 or v.shape[-1] != 2:
-            raise ValueError(f"Expected input `{name}` to have shape (2,) or (N, 2), got {v0.shape}")
+            raise ShapeError(f"Expected input `{name}` to have shape (2,) or (N, 2), got {v0.shape}")
     if a2.shape != b2.shape:
-        raise ValueError(
+        raise ShapeError(
             f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
         )
     w = None
     if weights is not None:
         w = as_real(weights, "weights").astype(dt, copy=False)
         if w.ndim != 1 or w.shape[0] != a2.shape[0]:
-            raise ValueError(f"Expected `weights` to have shape ({a2.shape[0]},), got {w.shape}")
+            raise ShapeError(f"Expected `weights` to have shape ({a2.shape[0]},), got {w.shape}")
         w = np.ascontiguousarray(w).reshape(-1, 1)
     z, rssd = _rk.so2_align_vectors(flat(a2, 2), flat(b2, 2), w)
     return _wrap(z.reshape(2)), dt.type(rssd)

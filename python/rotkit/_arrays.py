@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .exceptions import NonFiniteError, ShapeError
+
 _F64 = np.dtype(np.float64)
 _F32 = np.dtype(np.float32)
 
@@ -50,13 +52,26 @@ def common_dtype(*arrays: np.ndarray):
 
 def last_dim(a: np.ndarray, k: int, name: str, what: str) -> None:
     if a.ndim == 0 or a.shape[-1] != k:
-        raise ValueError(f"{name} must have shape (..., {k}) ({what}), got shape {a.shape}")
+        raise ShapeError(f"{name} must have shape (..., {k}) ({what}), got shape {a.shape}")
 
 
-def check_finite(a: np.ndarray, name: str) -> None:
-    if not np.isfinite(a).all():
-        bad = np.argwhere(~np.isfinite(a.reshape(-1, a.shape[-1]) if a.ndim else a.reshape(1, 1)))[0][0]
-        raise ValueError(f"{name}[{bad}] has a non-finite component (NaN or inf); expected finite values")
+def bad_index(bad: np.ndarray, name: str, rows: bool = True) -> str:
+    """``name[i]`` for the first True of ``bad`` (a mask the shape of the input), or
+    ``name`` alone when the input is a single value: one row ``(k,)`` if ``rows`` (the
+    last axis holds one value's components), else a scalar. The index counts values
+    over the flattened batch dimensions, as the kernels' do."""
+    if bad.ndim <= (1 if rows else 0):
+        return name
+    per_value = bad.reshape(-1, bad.shape[-1]).any(axis=1) if rows else bad.reshape(-1)
+    return f"{name}[{int(np.flatnonzero(per_value)[0])}]"
+
+
+def check_finite(a: np.ndarray, name: str, rows: bool = True) -> None:
+    """NonFiniteError naming ``name`` (and the first bad value's index, see
+    [`bad_index`][]) unless every element of ``a`` is finite."""
+    ok = np.isfinite(a)
+    if not ok.all():
+        raise NonFiniteError(f"{bad_index(~ok, name, rows)} has a non-finite component (NaN or inf); expected finite values")
 
 
 def flat(a: np.ndarray, k: int) -> np.ndarray:
@@ -75,7 +90,7 @@ def broadcast_pair(a: np.ndarray, b: np.ndarray, ka: int, kb: int, names: tuple[
     try:
         shape = np.broadcast_shapes(sa, sb)
     except ValueError:
-        raise ValueError(
+        raise ShapeError(
             f"{names[0]} with batch shape {sa} and {names[1]} with batch shape {sb} do not broadcast"
         ) from None
     na = int(np.prod(sa)) if sa else 1
@@ -85,15 +100,20 @@ def broadcast_pair(a: np.ndarray, b: np.ndarray, ka: int, kb: int, names: tuple[
     return fa, fb, shape
 
 
+def batch_shape(shapes, names) -> tuple:
+    """``np.broadcast_shapes(*shapes)``, or ShapeError naming each operand and its shape."""
+    try:
+        return np.broadcast_shapes(*shapes)
+    except ValueError:
+        said = " and ".join(f"{n} with batch shape {s}" for n, s in zip(names, shapes))
+        raise ShapeError(f"{said} do not broadcast") from None
+
+
 def broadcast_rows(arrays, ks, names):
     """Any number of batches as `(n|1, k)` flat arrays, then the result's batch shape:
     [`broadcast_pair`][] for three operands and more."""
     shapes = [a.shape[:-1] for a in arrays]
-    try:
-        shape = np.broadcast_shapes(*shapes)
-    except ValueError:
-        said = " and ".join(f"{n} with batch shape {s}" for n, s in zip(names, shapes))
-        raise ValueError(f"{said} do not broadcast") from None
+    shape = batch_shape(shapes, names)
     out = []
     for a, k, s in zip(arrays, ks, shapes):
         one = (int(np.prod(s)) if s else 1) == 1

@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from .exceptions import OutOfRangeError, RotkitError
+
 __all__ = ["create_group"]
 
 _AXES = ("x", "y", "z", "X", "Y", "Z")
@@ -23,17 +25,18 @@ def create_group(cls, group, axis="Z"):
     """``cls`` built from the elements of the group ``'I'`` (60), ``'O'`` (24),
     ``'T'`` (12), ``'Dn'`` (2n) or ``'Cn'`` (n); ``axis`` is the main axis of Cn and Dn."""
     if not isinstance(group, str):
-        raise ValueError(f"`group` argument must be a string, got {type(group).__name__}")
+        # A ValueError, not a TypeError, as scipy's (its tests check it).
+        raise RotkitError(f"`group` argument must be a string, got {type(group).__name__}")
     if axis not in _AXES:
-        raise ValueError("`axis` must be one of " + ", ".join(_AXES) + f", got {axis!r}")
+        raise RotkitError("`axis` must be one of " + ", ".join(_AXES) + f", got {axis!r}")
     if group in ("I", "O", "T"):
         symbol, order = group, 1
     elif group[:1] in ("C", "D") and group[1:].isdigit():
         symbol, order = group[:1], int(group[1:])
     else:
-        raise ValueError(f"`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn', got {group!r}")
+        raise RotkitError(f"`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn', got {group!r}")
     if order < 1:
-        raise ValueError(f"Group order must be positive, got {order} in {group!r}")
+        raise OutOfRangeError(f"Group order must be positive, got {order} in {group!r}")
     k = "xyz".index(axis.lower())
     if symbol == "T":
         return cls.from_quat(_tetrahedral())

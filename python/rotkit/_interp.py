@@ -11,6 +11,7 @@ import numpy as np
 
 from . import _rotkit as _rk
 from ._arrays import as_real, common_dtype, flat
+from .exceptions import OutOfRangeError, ShapeError
 from .rotation import Rotation, _wrap
 
 __all__ = ["RotationSpline", "Slerp", "nlerp", "squad"]
@@ -23,15 +24,15 @@ def _keyframes(rotations, times, what: str):
         raise TypeError(f"`rotations` must be a `Rotation` instance, got {type(rotations).__name__}.")
     q = rotations._quat
     if q.ndim > 2:
-        raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+        raise ShapeError("Rotations with more than 1 leading dimension are not supported.")
     if rotations.single or q.shape[0] < 2:
         n = "a single rotation" if rotations.single else f"{q.shape[0]} rotations"
-        raise ValueError(f"`rotations` must be a sequence of at least 2 rotations, got {n} ({what}).")
+        raise ShapeError(f"`rotations` must be a sequence of at least 2 rotations, got {n} ({what}).")
     t = as_real(times, "times").astype(q.dtype, copy=False)
     if t.ndim != 1:
-        raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
+        raise ShapeError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
     if t.shape[0] != q.shape[0]:
-        raise ValueError(
+        raise ShapeError(
             "Expected number of rotations to be equal to number of timestamps given, "
             f"got {q.shape[0]} rotations and {t.shape[0]} timestamps."
         )
@@ -41,8 +42,10 @@ def _keyframes(rotations, times, what: str):
 def _query(times, dtype):
     t = as_real(times, "times").astype(dtype, copy=False)
     if t.ndim > 1:
-        raise ValueError(f"`times` must be at most 1-dimensional, got shape {t.shape}.")
-    return t.ndim == 0, np.ascontiguousarray(t).reshape(-1, 1)
+        raise ShapeError(f"`times` must be at most 1-dimensional, got shape {t.shape}.")
+    # One time given as a scalar goes in as (1,), so that its errors carry no index.
+    single = t.ndim == 0
+    return single, np.ascontiguousarray(t).reshape((1,) if single else (-1, 1))
 
 
 class Slerp:
@@ -102,11 +105,11 @@ class RotationSpline:
     def __init__(self, times, rotations):
         if isinstance(rotations, Rotation):
             if rotations.single:
-                raise ValueError("`rotations` must be a sequence of rotations.")
+                raise ShapeError("`rotations` must be a sequence of rotations.")
             if rotations._quat.ndim == 2 and rotations._quat.shape[0] == 1:
-                raise ValueError("`rotations` must contain at least 2 rotations.")
+                raise ShapeError("`rotations` must contain at least 2 rotations.")
         if isinstance(times, (list, tuple, np.ndarray)) and np.ndim(times) != 1:
-            raise ValueError("`times` must be 1-dimensional.")
+            raise ShapeError("`times` must be 1-dimensional.")
         q, t = _keyframes(rotations, times, "RotationSpline")
         self._q = q
         self._coeffs = _rk.so3_spline_keys(t.reshape(-1, 1), q)
@@ -117,7 +120,7 @@ class RotationSpline:
         """Rotations (``order=0``), angular rates in rad per time unit (``order=1``,
         shape (..., 3)) or angular accelerations (``order=2``) at ``times``."""
         if isinstance(order, bool) or order not in (0, 1, 2):
-            raise ValueError(f"`order` must be 0, 1 or 2, got {order!r}.")
+            raise OutOfRangeError(f"`order` must be 0, 1 or 2, got {order!r}.")
         single, t = _query(times, self._q.dtype)
         out = _rk.so3_spline_eval(self.times.reshape(-1, 1), self._q, self._coeffs, t, int(order))
         if order == 0:
@@ -136,7 +139,7 @@ def _pairwise(a: Rotation, b: Rotation, t, normalized_linear: bool) -> Rotation:
     try:
         shape = np.broadcast_shapes(qa.shape[:-1], qb.shape[:-1], tt.shape)
     except ValueError:
-        raise ValueError(
+        raise ShapeError(
             f"a {qa.shape[:-1]}, b {qb.shape[:-1]} and t {tt.shape} batch shapes do not broadcast"
         ) from None
     fa = flat(qa, 4) if qa.ndim == 1 else flat(np.broadcast_to(qa, shape + (4,)), 4)

@@ -19,6 +19,8 @@ from typing import List, Sequence
 
 import numpy as np
 
+from .exceptions import OutOfRangeError
+
 __all__ = ["run", "agrees"]
 
 D = math.radians
@@ -412,7 +414,7 @@ def run(section: int | None = None, color: str = "auto", stream=None) -> int:
     )
     t = _Tour(s, use_color)
     if section is not None and section not in SECTIONS:
-        raise ValueError(f"section must be one of {min(SECTIONS)}..{max(SECTIONS)}, got {section}")
+        raise OutOfRangeError(f"section must be one of {min(SECTIONS)}..{max(SECTIONS)}, got {section}")
     t._p(t._c("1", "rotkit tour: the notes \"Complex and Quaternions\", every worked example computed live"))
     t._p("Each example shows what the notes print, what rotkit computes, and ERRATA.md's correction where it applies.")
     t._p("✓ means rotkit agrees with the corrected value to the digits shown.")

@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 
+from .exceptions import OutOfRangeError, RotkitError, SequenceError
+
 __all__ = ["frames", "path", "complex_plane", "gimbal_lock"]
 
 _MISSING = "rotkit.plot needs matplotlib: install it with  pip install 'rotkit[plot]'  (or pip install matplotlib)"
@@ -126,9 +128,9 @@ def path(r0, r1, n: int = 9, ax=None, axis: str = "x", trace_points: int = 100, 
         if not isinstance(r, Rotation) or not r.single:
             raise TypeError(f"{name} must be a single rotkit.Rotation, got {type(r).__name__}")
     if axis not in ("x", "y", "z"):
-        raise ValueError(f"axis must be 'x', 'y' or 'z', got {axis!r}")
+        raise RotkitError(f"axis must be 'x', 'y' or 'z', got {axis!r}")
     if int(n) < 2:
-        raise ValueError(f"n must be at least 2 (the two ends), got {n}")
+        raise OutOfRangeError(f"n must be at least 2 (the two ends), got {n}")
     ax = _axes(ax, "3d")
     k = "xyz".index(axis)
     e = np.zeros(3)
@@ -175,7 +177,7 @@ def complex_plane(z=3 + 2j, turns: int = 4, theta=None, ax=None, title=None):
 
     z = complex(z)
     if int(turns) < 0:
-        raise ValueError(f"turns must be a non-negative integer, got {turns}")
+        raise OutOfRangeError(f"turns must be a non-negative integer, got {turns}")
     ax = _axes(ax)
     by_i = Rotation2D.from_complex(1j)
     pts = [z]
@@ -234,7 +236,7 @@ def gimbal_lock(seq: str = "ZYX", ax=None, n: int = 241, degrees_span: float = 6
     from .rotation import Rotation
 
     if not isinstance(seq, str) or len(seq) != 3:
-        raise ValueError(f"seq must be three letters of xyz such as 'ZYX', got {seq!r}")
+        raise SequenceError(f"seq must be three letters of xyz such as 'ZYX', got {seq!r}")
     proper = seq[0].lower() == seq[2].lower()
     lock = 0.0 if proper else 90.0
     m = np.linspace(lock - degrees_span / 2, lock + degrees_span / 2, int(n))

@@ -11,7 +11,8 @@ import numbers
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import as_real, broadcast_pair, common_dtype, last_dim
+from ._arrays import as_real, batch_shape, broadcast_pair, common_dtype, last_dim
+from .exceptions import ShapeError
 
 __all__ = ["Quaternion"]
 
@@ -57,7 +58,12 @@ class Quaternion(_rk._QuaternionBase):
     def __init__(self, w, x=0.0, y=0.0, z=0.0):
         parts = [as_real(c, name) for c, name in zip((w, x, y, z), "wxyz")]
         dt = common_dtype(*parts)
-        self._q = np.stack(np.broadcast_arrays(*[p.astype(dt, copy=False) for p in parts]), axis=-1)
+        try:
+            arrays = np.broadcast_arrays(*[p.astype(dt, copy=False) for p in parts])
+        except ValueError:
+            batch_shape([p.shape for p in parts], "wxyz")  # raises ShapeError naming each part
+            raise
+        self._q = np.stack(arrays, axis=-1)
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -82,7 +88,7 @@ class Quaternion(_rk._QuaternionBase):
         last_dim(v, 3, "v", "vector parts")
         dt = common_dtype(w, v)
         w, v = w.astype(dt, copy=False), v.astype(dt, copy=False)
-        shape = np.broadcast_shapes(w.shape, v.shape[:-1])
+        shape = batch_shape([w.shape, v.shape[:-1]], ("w", "v"))
         out = np.empty(shape + (4,), dtype=dt)
         out[..., 0] = w
         out[..., 1:] = v
@@ -167,7 +173,7 @@ class Quaternion(_rk._QuaternionBase):
         try:
             np.broadcast_shapes(a.shape, self.shape)
         except ValueError:
-            raise ValueError(
+            raise ShapeError(
                 f"scalar operand of shape {a.shape} does not broadcast with quaternions of shape {self.shape}"
             ) from None
         return a
@@ -249,7 +255,11 @@ class Quaternion(_rk._QuaternionBase):
 
     def __eq__(self, other):
         if isinstance(other, Quaternion):
-            a, b = np.broadcast_arrays(self._q, other._q)
+            try:
+                a, b = np.broadcast_arrays(self._q, other._q)
+            except ValueError:
+                batch_shape([self.shape, other.shape], ("self", "other"))  # raises ShapeError
+                raise
             r = np.all(a == b, axis=-1)
             return bool(r) if r.ndim == 0 else r
         if _scalar_like(other):
@@ -302,13 +312,13 @@ class Quaternion(_rk._QuaternionBase):
         return _rk.quat_dot(a, b).reshape(shape)[()]
 
     def inv(self) -> "Quaternion":
-        """``q⁻¹ = q*/|q|²``; ValueError for a zero or non-finite quaternion."""
+        """``q⁻¹ = q*/|q|²``; ZeroNormError or NonFiniteError for a zero or non-finite quaternion."""
         return _wrap(self._unary(_rk.quat_inverse))
 
     inverse = inv
 
     def normalized(self) -> "Quaternion":
-        """``q/|q|``; ValueError for a zero or non-finite quaternion."""
+        """``q/|q|``; ZeroNormError or NonFiniteError for a zero or non-finite quaternion."""
         return _wrap(self._unary(_rk.quat_normalize))
 
     def exp(self) -> "Quaternion":
@@ -328,7 +338,8 @@ class Quaternion(_rk._QuaternionBase):
         return self._unary(_rk.quat_right_matrix, 16).reshape(self.shape + (4, 4))
 
     def to_rotation(self):
-        """The rotation of ``q/|q|`` as a :class:`rotkit.Rotation`; ValueError on zero or non-finite."""
+        """The rotation of ``q/|q|`` as a :class:`rotkit.Rotation`; ZeroNormError or
+        NonFiniteError on a zero or non-finite quaternion."""
         from .rotation import Rotation
 
         return Rotation.from_quat(self._q, scalar_first=True)

@@ -13,8 +13,8 @@ import warnings
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
-from .exceptions import GimbalLockWarning
+from ._arrays import angles_in, angles_out, as_real, batch_shape, broadcast_pair, check_finite, common_dtype, flat, last_dim
+from .exceptions import GimbalLockWarning, NonFiniteError, OutOfRangeError, RotkitError, SequenceError, ShapeError
 
 __all__ = ["Rotation"]
 
@@ -59,34 +59,34 @@ def _gimbal(locked: bool, suppress: bool) -> None:
 def _batch_shape(num, shape) -> tuple:
     """The batch shape from scipy's ``num=`` or ``shape=`` (one of them, or neither for one rotation)."""
     if num is not None and shape is not None:
-        raise ValueError("Only one of `num` or `shape` can be specified.")
+        raise RotkitError("Only one of `num` or `shape` can be specified.")
     if shape is None:
         return () if num is None else (_num(num, "num"),)
     if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
         shape = (shape,)
     if not isinstance(shape, tuple) or not all(isinstance(d, (int, np.integer)) and not isinstance(d, bool) for d in shape):
-        raise ValueError(f"`shape` must be an int or a tuple of ints or None, got {shape!r}.")
+        raise RotkitError(f"`shape` must be an int or a tuple of ints or None, got {shape!r}.")
     if any(d < 0 for d in shape):
-        raise ValueError(f"`shape` must have non-negative entries, got {shape!r}.")
+        raise OutOfRangeError(f"`shape` must have non-negative entries, got {shape!r}.")
     return tuple(int(d) for d in shape)
 
 
 def _broadcast(sa: tuple, sb: tuple, message: str) -> tuple:
-    """``np.broadcast_shapes(sa, sb)``, or ValueError with ``message.format(sa, sb)``
+    """``np.broadcast_shapes(sa, sb)``, or ShapeError with ``message.format(sa, sb)``
     (which scipy's tests match); the message is only formatted on failure."""
     if sa == sb:
         return sa
     try:
         return np.broadcast_shapes(sa, sb)
     except ValueError:
-        raise ValueError(message.format(sa, sb)) from None
+        raise ShapeError(message.format(sa, sb)) from None
 
 
 def _num(num, name: str) -> int:
     if isinstance(num, bool) or not isinstance(num, (int, np.integer)):
         raise TypeError(f"{name} must be an integer or None, got {type(num).__name__}")
     if num < 0:
-        raise ValueError(f"{name} must be non-negative, got {num}")
+        raise OutOfRangeError(f"{name} must be non-negative, got {num}")
     return int(num)
 
 
@@ -141,11 +141,12 @@ class Rotation(_rk._RotationBase):
     @staticmethod
     def from_quat(quat, *, scalar_first: bool = False) -> "Rotation":
         """From quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z`` with
-        ``scalar_first=True``), normalized. ValueError on a zero or non-finite one."""
+        ``scalar_first=True``), normalized. ZeroNormError or NonFiniteError on a zero or
+        non-finite one."""
         q = as_real(quat, "quat")
         nd = q.ndim
         if nd == 0 or q.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+            raise ShapeError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         # _rk gives (4,) for (4,) and (n, 4) for (n, 4): a reshape (a NumPy view, a
         # fifth of a single-rotation call) only for more leading dimensions. Given the
         # class, _rk also builds the Rotation (cheaper than from here).
@@ -159,14 +160,18 @@ class Rotation(_rk._RotationBase):
 
         An orthogonal matrix is read by Shepperd/Markley's method; a non-orthogonal
         one is first projected to the nearest rotation (the polar factor). A matrix
-        with ``det <= 0`` (reflection or singular) or non-finite entries raises
-        ValueError. ``assume_valid`` is accepted for scipy compatibility and changes
+        with ``det <= 0`` (reflection or singular) raises NotARotationError, one with
+        non-finite entries NonFiniteError. ``assume_valid`` is accepted for scipy compatibility and changes
         nothing: rotkit always checks (it costs little and never gives a wrong answer)."""
         m = as_real(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
-            raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
-        if m.ndim == 2:  # one matrix: a (9,) row in, a (4,) row out
-            return _rk.so3_from_matrix(m.reshape(9), Rotation)
+            raise ShapeError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
+        if m.ndim == 2:
+            # One matrix as a batch of one: its errors then name `matrix[0]`, as those of
+            # the compiled fast path for one float ndarray do (fast.rs `one_matrix`, held to
+            # the same messages by tests/test_fast_paths.py). Every other single input is
+            # named without an index; this one waits for the fast path to drop it too.
+            return _wrap(_rk.so3_from_matrix(m.reshape(1, 9)).reshape(4))
         return _wrap(_rk.so3_from_matrix(flat(m, 9)).reshape(m.shape[:-2] + (4,)))
 
     @staticmethod
@@ -174,7 +179,7 @@ class Rotation(_rk._RotationBase):
         """From rotation vectors (axis × angle), shape ``(..., 3)``."""
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+            raise ShapeError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
         if v.ndim <= 2:
             return _rk.so3_from_rotvec(v, Rotation)
         return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
@@ -184,7 +189,7 @@ class Rotation(_rk._RotationBase):
         """From modified Rodrigues parameters ``n tan(θ/4)``, shape ``(..., 3)``."""
         p = as_real(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
-            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
+            raise ShapeError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
         r = _rk.so3_from_mrp(p)
         return _wrap(r if p.ndim <= 2 else r.reshape(p.shape[:-1] + (4,)))
 
@@ -211,7 +216,7 @@ class Rotation(_rk._RotationBase):
         if a.shape[-1] != len(seq):
             # The sequence is checked first (scipy's order of errors), then the shape.
             n_axes, _ = _rk.euler_check(seq)
-            raise ValueError(
+            raise ShapeError(
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
@@ -234,7 +239,7 @@ class Rotation(_rk._RotationBase):
         except ValueError:
             ok = False
         if not ok:
-            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape[:-2] + (n, 3)} axes.")
+            raise ShapeError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape[:-2] + (n, 3)} axes.")
         check_finite(a, "angles")
         # Zero angles about the axes that complete the frame: a zero turn is the identity.
         dt = common_dtype(ax, a)
@@ -332,7 +337,7 @@ class Rotation(_rk._RotationBase):
                 raise TypeError(f"seq must be a str, got {type(seq).__name__}")
             n_axes, _ = _rk.euler_check(seq)  # names `seq` and what is wrong with it
             if n_axes != 3:
-                raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
+                raise SequenceError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
         q = self._quat
         ang, locked = _rk.so3_to_euler(seq, q)
         if locked and not suppress_warnings:
@@ -344,7 +349,7 @@ class Rotation(_rk._RotationBase):
         intrinsic = _order(order)
         ax, n = _davenport_axes(axes)
         if n != 3:
-            raise ValueError(f"Expected 3 axes, got {ax.shape[:-2] + (n, 3)}.")
+            raise SequenceError(f"Expected 3 axes, got {ax.shape[:-2] + (n, 3)}.")
         q = self._quat
         dt = q.dtype
         fa, fq, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), q, 9, 4, ("axes", "rotations"))
@@ -369,7 +374,7 @@ class Rotation(_rk._RotationBase):
             return _rk.so3_apply(q, vectors, bool(inverse))
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+            raise ShapeError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
         # (a NaN or inf vector is rejected by the kernel, before it writes anything)
         q = self._quat
         if v.dtype != q.dtype:
@@ -379,6 +384,8 @@ class Rotation(_rk._RotationBase):
         _broadcast(sq, sv, "Cannot broadcast {} rotations to {} vectors: `vectors` must have batch "
                    "shape () or one that broadcasts with the rotations'.")
         a, b, shape = broadcast_pair(q, v, 4, 3, ("rotations", "vectors"))
+        if v.ndim == 1:
+            b = v  # one (3,) vector: the kernel's errors then name `vectors` without an index
         if out is None:
             return _rk.so3_apply(a, b, bool(inverse)).reshape(shape + (3,))
         _check_out(out, shape + (3,), q.dtype)
@@ -422,17 +429,17 @@ class Rotation(_rk._RotationBase):
             if n.shape == (1,):
                 n = n[0]
             elif n.ndim != 0:
-                raise ValueError(f"Array exponent must be a scalar, got shape {n.shape}.")
+                raise ShapeError(f"Array exponent must be a scalar, got shape {n.shape}.")
             t = as_real(n, "n")
             dt = common_dtype(q, t)
             q, t = q.astype(dt, copy=False), t.astype(dt, copy=False)
         else:
             t = as_real(n, "n").astype(q.dtype, copy=False)
             if t.ndim != 0:
-                raise ValueError(f"Array exponent must be a scalar, got shape {t.shape}.")
+                raise ShapeError(f"Array exponent must be a scalar, got shape {t.shape}.")
         tn = float(t)
         if not np.isfinite(tn):
-            raise ValueError(f"the exponent n must be finite, got {tn}")
+            raise NonFiniteError(f"the exponent n must be finite, got {tn}")
         if tn == -1 and q.dtype == self._quat.dtype:
             return self.inv()
         if tn == 1 and q.dtype == self._quat.dtype:
@@ -485,13 +492,13 @@ class Rotation(_rk._RotationBase):
         if type(t) is float and a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
             # One rotation each and a Python float: straight to the kernel.
             if not math.isfinite(t):
-                raise ValueError("t[0] has a non-finite component (NaN or inf); expected finite values")
+                raise NonFiniteError("t has a non-finite component (NaN or inf); expected finite values")
             return _rk.so3_slerp_one(a, b, t, False, Rotation)
         tt = as_real(t, "t")
-        check_finite(tt, "t")
+        check_finite(tt, "t", rows=False)
         dt = common_dtype(a, b)
         a, b, tt = a.astype(dt, copy=False), b.astype(dt, copy=False), tt.astype(dt, copy=False)
-        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
+        shape = batch_shape([a.shape[:-1], b.shape[:-1], tt.shape], ("self", "other", "t"))
         fa = flat(a, 4) if a.ndim == 1 else flat(np.broadcast_to(a, shape + (4,)), 4)
         fb = flat(b, 4) if b.ndim == 1 else flat(np.broadcast_to(b, shape + (4,)), 4)
         ft = tt.reshape(1, 1) if tt.ndim == 0 else flat(np.broadcast_to(tt, shape)[..., None], 1)
@@ -643,7 +650,7 @@ def _order(order) -> bool:
         return False
     if order in ("i", "intrinsic"):
         return True
-    raise ValueError(
+    raise SequenceError(
         "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for intrinsic "
         f"sequences, got {order!r}"
     )
@@ -656,11 +663,13 @@ def _davenport_axes(axes) -> tuple[np.ndarray, int]:
     if ax.ndim == 1:
         ax = ax[None, :]
     if ax.shape[-1] != 3:
-        raise ValueError("Axes must be vectors of length 3.")
+        raise ShapeError("Axes must be vectors of length 3.")
     n = ax.shape[-2]
     if n < 1 or n > 3:
-        raise ValueError(f"Expected up to 3 axes, got {n}")
-    frames = _rk.so3_davenport_axes(flat(ax.reshape(ax.shape[:-2] + (3 * n,)), 3 * n), n)
+        raise SequenceError(f"Expected up to 3 axes, got {n}")
+    rows = ax.reshape(ax.shape[:-2] + (3 * n,))
+    # One set of axes goes in as a (3n,) row, so that its errors name `axes` without an index.
+    frames = _rk.so3_davenport_axes(rows if rows.ndim == 1 else flat(rows, 3 * n), n)
     return frames.reshape(ax.shape[:-2] + (3, 3)), n
 
 
@@ -668,7 +677,7 @@ def _check_out(out, shape, dtype) -> None:
     if not isinstance(out, np.ndarray):
         raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
     if out.shape != shape or out.dtype != dtype or not out.flags.c_contiguous or not out.flags.writeable:
-        raise ValueError(
+        raise (ShapeError if out.shape != shape else RotkitError)(
             f"out must be a writeable C-contiguous array of shape {shape} and dtype {dtype}, "
             f"got shape {out.shape}, dtype {out.dtype}"
         )

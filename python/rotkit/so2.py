@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
+from ._arrays import angles_in, angles_out, as_real, bad_index, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
+from .exceptions import NonFiniteError, OutOfRangeError, ShapeError
 
 __all__ = ["Rotation2D", "complex_matrix"]
 
@@ -84,9 +85,10 @@ class Rotation2D:
 
     @classmethod
     def from_complex(cls, z) -> "Rotation2D":
-        """``z/|z|``. ValueError for zero or non-finite ``z``."""
+        """``z/|z|``. ZeroNormError or NonFiniteError for a zero or non-finite ``z``."""
         p = _complex_parts(z, "z")
-        return _wrap(_rk.so2_from_complex(flat(p, 2)).reshape(p.shape))
+        # One number goes in as a (2,) row, so that its errors name `z` without an index.
+        return _wrap(_rk.so2_from_complex(p if p.ndim == 1 else flat(p, 2)).reshape(p.shape))
 
     @classmethod
     def from_matrix(cls, matrix) -> "Rotation2D":
@@ -94,11 +96,12 @@ class Rotation2D:
 
         A matrix within 1e-6 (float32: 1e-4) of orthogonal, ``‖MᵀM − I‖_F``, is
         projected to the nearest rotation; a reflection, singular matrix or any
-        other matrix is a ValueError."""
+        other matrix is a NotARotationError (NonFiniteError for NaN or inf)."""
         m = as_real(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (2, 2):
-            raise ValueError(f"matrix must have shape (..., 2, 2), got shape {m.shape}")
-        out = _rk.so2_from_matrix(flat(m, 4), _MATRIX_TOL[m.dtype])
+            raise ShapeError(f"matrix must have shape (..., 2, 2), got shape {m.shape}")
+        rows = m.reshape(4) if m.ndim == 2 else flat(m, 4)  # one matrix: a (4,) row, named without an index
+        out = _rk.so2_from_matrix(rows, _MATRIX_TOL[m.dtype])
         return _wrap(out.reshape(m.shape[:-2] + (2,)))
 
     @classmethod
@@ -247,12 +250,13 @@ class Rotation2D:
 def _finite(a: np.ndarray, name: str) -> None:
     """Angles and exponents must be finite: a NaN angle is no rotation."""
     if not np.isfinite(a).all():
-        bad = np.flatnonzero(~np.isfinite(a))[0] if a.ndim else None
-        at = name if bad is None else f"{name}[{bad}]"
-        raise ValueError(f"{at} must be finite, got {a.flat[0 if bad is None else bad]}")
+        bad = int(np.flatnonzero(~np.isfinite(a))[0])
+        raise NonFiniteError(f"{bad_index(~np.isfinite(a), name, rows=False)} must be finite, got {a.flat[bad]}")
 
 
 def _count(n, name: str) -> int:
-    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 0:
-        raise ValueError(f"{name} must be a non-negative integer, got {n!r}")
+    if not isinstance(n, (int, np.integer)) or isinstance(n, bool):
+        raise TypeError(f"{name} must be a non-negative integer, got {type(n).__name__} {n!r}")
+    if n < 0:
+        raise OutOfRangeError(f"{name} must be a non-negative integer, got {n!r}")
     return int(n)

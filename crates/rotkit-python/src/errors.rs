@@ -1,14 +1,122 @@
 //! The one place where core errors become Python exceptions.
 //!
-//! Every [`rotkit::Error`] is a `ValueError`: the input had the right type but a
-//! meaningless value. [`message`] writes each variant's text for a Python user, with
-//! scipy's wording where scipy has one (its own tests match on it); the core's
-//! messages speak of the Rust API and are never shown.
+//! Every [`rotkit::Error`] is a bad value: the input had the right type but a value
+//! rotkit cannot use. [`class`] maps each variant to exactly one class of
+//! `rotkit.exceptions`, all subclasses of `RotkitError(ValueError)`, and [`message`]
+//! writes its text for a Python user, with scipy's wording where scipy has one (its
+//! own tests match on it); the core's messages speak of the Rust API and are never
+//! shown. A wrong Python type is a `TypeError` ([`bad_array`]).
+//!
+//! The classes are defined in Python (`python/rotkit/exceptions.py`) and looked up
+//! here once, on the first error ([`CLASSES`]), rather than made with
+//! `create_exception!` and re-exported: so they are ordinary Python classes with their
+//! docstrings, in the module their `__module__` names (pickle, `help()` and the stubs
+//! need nothing special), and the pure-Python façade raises the very same classes
+//! without importing the extension for them. The lookup is lazy because
+//! `rotkit/__init__.py` imports `_rotkit` before `rotkit.exceptions`; by the time any
+//! kernel fails, importing it is safe (it imports nothing from rotkit).
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
-use pyo3::PyErr;
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::PyType;
 use rotkit::error::{SequenceError, TimesError, WeightError};
 use rotkit::Error;
+
+/// A class of `rotkit.exceptions`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// `RotkitError`, the base: a bad value no subclass describes.
+    Rotkit,
+    /// `NonFiniteError`: NaN or inf, or a result that would overflow.
+    NonFinite,
+    /// `ZeroNormError`: a zero quaternion, complex number or axis.
+    ZeroNorm,
+    /// `NotARotationError`: a matrix with det <= 0, or too far from orthogonal.
+    NotARotation,
+    /// `ShapeError`: a wrong shape, or lengths that do not match.
+    Shape,
+    /// `SequenceError`: a bad Euler sequence or Davenport axes/order.
+    Sequence,
+    /// `OutOfRangeError`: a number outside the values it may take.
+    OutOfRange,
+    /// `NotUniqueError`: inputs that do not determine the result.
+    NotUnique,
+}
+
+impl Class {
+    /// Every class, in the order of the enum (the index into [`CLASSES`]).
+    const ALL: [Class; 8] = [
+        Class::Rotkit,
+        Class::NonFinite,
+        Class::ZeroNorm,
+        Class::NotARotation,
+        Class::Shape,
+        Class::Sequence,
+        Class::OutOfRange,
+        Class::NotUnique,
+    ];
+
+    /// Its name in `rotkit.exceptions`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Class::Rotkit => "RotkitError",
+            Class::NonFinite => "NonFiniteError",
+            Class::ZeroNorm => "ZeroNormError",
+            Class::NotARotation => "NotARotationError",
+            Class::Shape => "ShapeError",
+            Class::Sequence => "SequenceError",
+            Class::OutOfRange => "OutOfRangeError",
+            Class::NotUnique => "NotUniqueError",
+        }
+    }
+}
+
+/// The class of each core error: the one mapping from [`rotkit::Error`] to Python.
+///
+/// A variant that wraps a finer error (`BadSequence`, `BadWeights`, `BadTimes`) maps
+/// each of its cases, so that a non-finite weight is a `NonFiniteError` like any other
+/// non-finite input.
+pub fn class(e: &Error) -> Class {
+    match e {
+        Error::NonFinite { .. } | Error::Overflow { .. } => Class::NonFinite,
+        Error::ZeroNorm { .. } => Class::ZeroNorm,
+        Error::NotARotation { .. } | Error::NotOrthogonal { .. } => Class::NotARotation,
+        Error::LengthMismatch { .. } | Error::TooFew { .. } => Class::Shape,
+        Error::BadSequence(SequenceError::AngleCount { .. }) => Class::Shape,
+        Error::BadSequence(_) | Error::AxesNotOrthogonal { .. } => Class::Sequence,
+        Error::OutOfRange { .. } | Error::BadOption { .. } | Error::Domain { .. } => Class::OutOfRange,
+        Error::NotUnique { .. } | Error::Undefined { .. } => Class::NotUnique,
+        // The core reports a NaN weight as "negative or NaN".
+        Error::BadWeights(WeightError::Negative { value, .. }) if value.is_nan() => Class::NonFinite,
+        Error::BadWeights(WeightError::Negative { .. }) => Class::OutOfRange,
+        Error::BadWeights(WeightError::NonFinite { .. }) | Error::BadTimes(TimesError::NonFinite { .. }) => Class::NonFinite,
+        // Two infinite weights, all weights zero, times not strictly increasing: each
+        // value is fine, the set is not.
+        Error::BadWeights(_) | Error::BadTimes(_) => Class::Rotkit,
+        // Unsupported (a SIMD backend this CPU lacks), and variants added later.
+        _ => Class::Rotkit,
+    }
+}
+
+/// The classes, imported from `rotkit.exceptions` on the first error.
+static CLASSES: PyOnceLock<Vec<Py<PyType>>> = PyOnceLock::new();
+
+fn import_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
+    let m = py.import("rotkit.exceptions")?;
+    Class::ALL.iter().map(|c| Ok(m.getattr(c.name())?.cast_into::<PyType>()?.unbind())).collect()
+}
+
+/// `cls(msg)`. Should `rotkit.exceptions` fail to import (a broken install), a plain
+/// `ValueError` with the same message, which is what every class is.
+pub fn new_err(cls: Class, msg: String) -> PyErr {
+    // Every caller holds the GIL already (errors are mapped after `py.detach`), so
+    // attaching is only a thread-state check.
+    Python::attach(|py| match CLASSES.get_or_try_init(py, || import_classes(py)) {
+        Ok(all) => PyErr::from_type(all[cls as usize].bind(py).clone(), msg),
+        Err(_) => PyValueError::new_err(msg),
+    })
+}
 
 /// The Python message of a core error, without the argument prefix.
 pub fn message(e: &Error) -> String {
@@ -100,7 +208,9 @@ pub fn sequence_message(e: &SequenceError, seq: Option<&str>) -> String {
     }
 }
 
-/// `ValueError("<arg>[<index>]: <message>")`.
+/// The exception of a core error: `<class>("<arg>[<index>]: <message>")`, or
+/// `"<arg>: <message>"` without an index (a single input, or an error about the
+/// argument as a whole).
 pub fn value_error(arg: &str, index: Option<usize>, e: Error) -> PyErr {
     let at = match index {
         Some(i) => format!("{arg}[{i}]"),
@@ -111,14 +221,29 @@ pub fn value_error(arg: &str, index: Option<usize>, e: Error) -> PyErr {
         (Error::NotARotation { .. }, Some(i)) => {
             format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}: {}", message(&e))
         }
+        (Error::NotARotation { .. }, None) => {
+            format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix: {}", message(&e))
+        }
         _ => message(&e),
     };
-    PyValueError::new_err(format!("{at}: {msg}"))
+    new_err(class(&e), format!("{at}: {msg}"))
 }
 
-/// A failed batch kernel: `(first failing index, error)`.
+/// A failed kernel over a batch: `(first failing index, error)`, always with the index.
 pub fn batch_error(arg: &str, (i, e): (usize, Error)) -> PyErr {
     value_error(arg, Some(i), e)
+}
+
+/// A failed kernel over the rows of `arg`: with the index for a batch, without it when
+/// the caller passed a single row (`marshal::In::single`), where `quat[0]` would
+/// suggest a batch that was never given.
+pub fn kernel_error(arg: &str, single: bool, (i, e): (usize, Error)) -> PyErr {
+    value_error(arg, (!single).then_some(i), e)
+}
+
+/// `SequenceError` for the Euler sequence `seq`, quoting it.
+pub fn sequence_error(e: SequenceError, seq: &str) -> PyErr {
+    new_err(class(&Error::BadSequence(e)), format!("seq: {}", sequence_message(&e, Some(seq))))
 }
 
 /// The array handed over is not what the façade promised (a bug in `python/rotkit`

@@ -2,8 +2,8 @@
 //! interpolation. Rotations are `[x, y, z, w]` rows, 2D rotations `[cos, sin]` rows;
 //! times, weights and query times arrive as `(n, 1)` columns of the rotations' dtype.
 
-use crate::errors::{batch_error, value_error};
-use crate::marshal::{input, is_f32, output, rows, rows_mut, run, Float};
+use crate::errors::{batch_error, kernel_error, value_error};
+use crate::marshal::{input, is_f32, output, rows, rows_mut, run, Float, In};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use rotkit::batch::interp as k;
@@ -22,6 +22,18 @@ type AlignOut<'py> = PyResult<(Bound<'py, PyAny>, f64, Option<Bound<'py, PyAny>>
 
 fn column<'py, T: Float>(arg: &str, a: &Bound<'py, PyAny>) -> PyResult<numpy::PyReadonlyArray2<'py, T>> {
     input::<T>(arg, a, 1)
+}
+
+/// Query times: an `(m, 1)` column, or `(1,)` for one time the caller gave as a
+/// scalar, which errors name without an index ([`kernel_error`]).
+fn query<'py, T: Float>(arg: &str, t: &Bound<'py, PyAny>) -> PyResult<(numpy::PyReadonlyArrayDyn<'py, T>, bool)> {
+    let a = In::<T>::new(arg, t, 1)?;
+    Ok((a.borrow(arg)?, a.single))
+}
+
+/// The times of a [`query`], flat.
+fn query_times<'a, T: Float>(a: &'a numpy::PyReadonlyArrayDyn<'_, T>) -> &'a [T] {
+    a.as_slice().expect("contiguity was checked in In::new")
 }
 
 fn err_at(arg: &str, groups: usize) -> impl Fn((usize, rotkit::Error)) -> PyErr + '_ {
@@ -133,7 +145,7 @@ fn so3_slerp_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py
     dispatch!(q, imp(py, times, q))
 }
 
-/// Piecewise slerp of checked keyframes at `(m, 1)` query times.
+/// Piecewise slerp of checked keyframes at `(m, 1)` query times (or `(1,)`, [`query`]).
 #[pyfunction]
 fn so3_slerp_eval<'py>(
     py: Python<'py>,
@@ -149,15 +161,15 @@ fn so3_slerp_eval<'py>(
         rv: &Bound<'py, PyAny>,
         t: &Bound<'py, PyAny>,
     ) -> Out<'py> {
-        let (ta, qa, ra, sa) =
-            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("rotvecs", rv, 3)?, column::<T>("times", t)?);
-        let (kt, x, r, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 3>(&ra), rows::<T, 1>(&sa).as_flattened());
+        let (ta, qa, ra, (sa, single)) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("rotvecs", rv, 3)?, query::<T>("times", t)?);
+        let (kt, x, r, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 3>(&ra), query_times(&sa));
         check_keys(kt.len(), x.len(), r.len() + 1)?;
         let out = output::<T>(py, s.len(), 4);
         {
             let mut o = out.readwrite();
             let o = rows_mut::<T, 4>(&mut o);
-            run(py, s.len(), || k::slerp_eval_xyzw(kt, x, r, s, o)).map_err(|e| batch_error("times", e))?;
+            run(py, s.len(), || k::slerp_eval_xyzw(kt, x, r, s, o)).map_err(|e| kernel_error("times", single, e))?;
         }
         Ok(out.into_any())
     }
@@ -166,9 +178,10 @@ fn so3_slerp_eval<'py>(
 
 fn check_keys(n_times: usize, n_rot: usize, n_aux: usize) -> PyResult<()> {
     if n_times != n_rot || n_aux != n_rot || n_rot < 2 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "keyframes do not match: {n_times} times, {n_rot} rotations, {n_aux} rows of precomputed data"
-        )));
+        return Err(crate::errors::new_err(
+            crate::errors::Class::Shape,
+            format!("keyframes do not match: {n_times} times, {n_rot} rotations, {n_aux} rows of precomputed data"),
+        ));
     }
     Ok(())
 }
@@ -186,7 +199,7 @@ fn so3_squad_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'py
     dispatch!(q, imp(py, times, q))
 }
 
-/// Squad through checked keyframes at `(m, 1)` query times.
+/// Squad through checked keyframes at `(m, 1)` query times (or `(1,)`, [`query`]).
 #[pyfunction]
 fn so3_squad_eval<'py>(
     py: Python<'py>,
@@ -202,15 +215,15 @@ fn so3_squad_eval<'py>(
         s: &Bound<'py, PyAny>,
         t: &Bound<'py, PyAny>,
     ) -> Out<'py> {
-        let (ta, qa, ca, sa) =
-            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("controls", s, 4)?, column::<T>("times", t)?);
-        let (kt, x, c, u) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 4>(&ca), rows::<T, 1>(&sa).as_flattened());
+        let (ta, qa, ca, (sa, single)) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("controls", s, 4)?, query::<T>("t", t)?);
+        let (kt, x, c, u) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 4>(&ca), query_times(&sa));
         check_keys(kt.len(), x.len(), c.len())?;
         let out = output::<T>(py, u.len(), 4);
         {
             let mut o = out.readwrite();
             let o = rows_mut::<T, 4>(&mut o);
-            run(py, u.len(), || k::squad_eval_xyzw(kt, x, c, u, o)).map_err(|e| batch_error("t", e))?;
+            run(py, u.len(), || k::squad_eval_xyzw(kt, x, c, u, o)).map_err(|e| kernel_error("t", single, e))?;
         }
         Ok(out.into_any())
     }
@@ -234,7 +247,7 @@ fn so3_spline_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, q: &Bound<'p
     dispatch!(q, imp(py, times, q))
 }
 
-/// The rotation spline at `(m, 1)` query times: `(m, 4)` rotations for `order = 0`,
+/// The rotation spline at `(m, 1)` query times (or `(1,)`, [`query`]): `(m, 4)` rotations for `order = 0`,
 /// `(m, 3)` angular rates or accelerations for `order = 1, 2`.
 #[pyfunction]
 fn so3_spline_eval<'py>(
@@ -253,16 +266,16 @@ fn so3_spline_eval<'py>(
         t: &Bound<'py, PyAny>,
         order: u8,
     ) -> Out<'py> {
-        let (ta, qa, ca, sa) =
-            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("coeffs", c, 9)?, column::<T>("times", t)?);
-        let (kt, x, cs, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 9>(&ca), rows::<T, 1>(&sa).as_flattened());
+        let (ta, qa, ca, (sa, single)) =
+            (column::<T>("times", times)?, input::<T>("rotations", q, 4)?, input::<T>("coeffs", c, 9)?, query::<T>("times", t)?);
+        let (kt, x, cs, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 4>(&qa), rows::<T, 9>(&ca), query_times(&sa));
         check_keys(kt.len(), x.len(), cs.len() + 1)?;
         if order == 0 {
             let out = output::<T>(py, s.len(), 4);
             {
                 let mut o = out.readwrite();
                 let o = rows_mut::<T, 4>(&mut o);
-                run(py, s.len(), || k::spline_rotation_xyzw(kt, x, cs, s, o)).map_err(|e| batch_error("times", e))?;
+                run(py, s.len(), || k::spline_rotation_xyzw(kt, x, cs, s, o)).map_err(|e| kernel_error("times", single, e))?;
             }
             return Ok(out.into_any());
         }
@@ -270,7 +283,7 @@ fn so3_spline_eval<'py>(
         {
             let mut o = out.readwrite();
             let o = rows_mut::<T, 3>(&mut o);
-            run(py, s.len(), || k::spline_derivative(kt, cs, order, s, o)).map_err(|e| batch_error("times", e))?;
+            run(py, s.len(), || k::spline_derivative(kt, cs, order, s, o)).map_err(|e| kernel_error("times", single, e))?;
         }
         Ok(out.into_any())
     }

@@ -2,8 +2,8 @@
 //!
 //! Marshalling only: every function checks the arrays it is handed, borrows their
 //! buffers, calls one batch kernel of the core with the GIL released for large
-//! inputs, and maps the core's errors to Python exceptions in [`errors`]. No
-//! formula lives here.
+//! inputs, and maps the core's errors to the exceptions of `rotkit.exceptions` in
+//! [`errors`]. No formula lives here.
 //!
 //! Arrays arrive from `python/rotkit` already C-contiguous, of dtype float32 or
 //! float64, and flattened to two dimensions `(n, k)`; the façade restores shapes.
@@ -29,7 +29,7 @@ fn set_num_threads(n: &Bound<'_, PyAny>) -> PyResult<()> {
     }
     let v: i64 = n.extract().unwrap_or(i64::MAX);
     if v <= 0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!("n must be a positive number of threads; got {v}")));
+        return Err(errors::new_err(errors::Class::OutOfRange, format!("n must be a positive number of threads; got {v}")));
     }
     rotkit::batch::set_num_threads(usize::try_from(v).unwrap_or(usize::MAX)).map_err(|e| errors::value_error("n", None, e))
 }
@@ -54,7 +54,7 @@ fn _set_simd_backend(name: &str) -> PyResult<()> {
     use rotkit::batch::dispatch::{set_backend, Backend};
     let b = [Backend::Portable, Backend::Avx2Fma, Backend::Neon].into_iter().find(|b| b.name() == name);
     let b =
-        b.ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("name must be 'portable', 'avx2+fma' or 'neon'; got {name:?}")))?;
+        b.ok_or_else(|| errors::new_err(errors::Class::Rotkit, format!("name must be 'portable', 'avx2+fma' or 'neon'; got {name:?}")))?;
     set_backend(b).map_err(|e| errors::value_error("name", None, e))
 }
 

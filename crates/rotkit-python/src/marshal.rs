@@ -1,6 +1,6 @@
 //! Borrowing NumPy buffers as slices of fixed-size arrays, and allocating outputs.
 
-use crate::errors::bad_array;
+use crate::errors::{bad_array, kernel_error, new_err, Class};
 use numpy::{
     Element, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray2, PyReadonlyArrayDyn, PyReadwriteArray2, PyUntypedArrayMethods,
 };
@@ -105,7 +105,8 @@ pub fn unary<'py, T: Float, const I: usize, const O: usize>(
     })
 }
 
-/// `(..., I) -> (n, O)` through a kernel that reports its first failing element.
+/// `(..., I) -> (n, O)` through a kernel that reports its first failing element,
+/// named by its index unless the input was a single row ([`kernel_error`]).
 ///
 /// The input may have any number of leading dimensions (they are flattened into
 /// `n`); one that is not C-contiguous and aligned is copied once.
@@ -120,11 +121,11 @@ pub fn try_unary<'py, T: Float, const I: usize, const O: usize>(
     let out = output_for::<T>(py, a.single, n, O);
     let o = fresh_rows_dyn::<T, O>(&out);
     if n < DETACH_MIN {
-        f(a.rows::<I>(), o).map_err(|e| crate::errors::batch_error(arg, e))?;
+        f(a.rows::<I>(), o).map_err(|e| kernel_error(arg, a.single, e))?;
     } else {
         let g = a.borrow(arg)?;
         let x = g.as_slice().expect("contiguity was checked in In::new").as_chunks::<I>().0;
-        py.detach(|| f(x, o)).map_err(|e| crate::errors::batch_error(arg, e))?;
+        py.detach(|| f(x, o)).map_err(|e| kernel_error(arg, a.single, e))?;
     }
     Ok(out.into_any())
 }
@@ -136,10 +137,10 @@ pub fn broadcast_len(names: (&str, &str), na: usize, nb: usize) -> PyResult<usiz
     } else if na == 1 {
         Ok(nb)
     } else {
-        Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "{} and {} do not broadcast: {na} against {nb} (each must be 1 or the same number)",
-            names.0, names.1
-        )))
+        Err(new_err(
+            Class::Shape,
+            format!("{} and {} do not broadcast: {na} against {nb} (each must be 1 or the same number)", names.0, names.1),
+        ))
     }
 }
 

@@ -1,9 +1,11 @@
 //! Bindings of `rotkit::batch::so3`: 3D rotations as `[x, y, z, w]` rows.
 
-use crate::errors::{batch_error, value_error};
-use crate::marshal::{binary, broadcast_len, input, is_f32, output, output_given, rotation, rows, rows_mut, run, try_unary, unary, Float};
+use crate::errors::{kernel_error, value_error};
+use crate::marshal::{
+    binary, broadcast_len, input, is_f32, output, output_given, rotation, rows, rows_mut, run, try_unary, unary, Float, In,
+};
 use crate::quat::float_fn;
-use numpy::PyArrayMethods;
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 use rotkit::batch::so3 as k;
@@ -122,7 +124,8 @@ fn so3_to_quat<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, canonical: bool, sca
     dispatch!(q, imp(py, q, canonical, scalar_first))
 }
 
-/// Rotates `(m, 3)` vectors by `(n, 4)` rotations (n, m equal or 1), into `out` if given.
+/// Rotates `(m, 3)` vectors (or one `(3,)`) by `(n, 4)` rotations (n, m equal or 1),
+/// into `out` if given.
 #[pyfunction]
 #[pyo3(signature = (q, v, inverse, out=None))]
 fn so3_apply<'py>(
@@ -139,21 +142,26 @@ fn so3_apply<'py>(
         inv: bool,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        // A single `(3,)` vector is named without an index in errors (the kernels'
+        // index is the vector's, 0 for one vector turned by many rotations).
         let Some(out) = out else {
+            let single = v.cast::<numpy::PyUntypedArray>().is_ok_and(|a| a.ndim() == 1);
             let mut res = Ok(());
             let arr = binary::<T, 4, 3, 3>(py, ("rotations", q), ("vectors", v), |q, v, o| res = k::apply(q, v, inv, o))?;
-            res.map_err(|e| batch_error("vectors", e))?;
+            res.map_err(|e| kernel_error("vectors", single, e))?;
             return Ok(arr.into_any());
         };
         let qa = input::<T>("rotations", q, 4)?;
-        let va = input::<T>("vectors", v, 3)?;
-        let (x, y) = (rows::<T, 4>(&qa), rows::<T, 3>(&va));
+        let va = In::<T>::new("vectors", v, 3)?;
+        let vb = va.borrow("vectors")?;
+        let x = rows::<T, 4>(&qa);
+        let y = vb.as_slice().expect("contiguity was checked in In::new").as_chunks::<3>().0;
         let n = broadcast_len(("rotations", "vectors"), x.len(), y.len())?;
         let mut w = output_given::<T>("out", out, n, 3)?;
         let o = rows_mut::<T, 3>(&mut w);
         // Nothing may be written into `out=` for bad input: check before the kernel.
-        k::check_vectors(y).map_err(|e| batch_error("vectors", e))?;
-        run(py, n, || k::apply(x, y, inv, o)).map_err(|e| batch_error("vectors", e))?;
+        k::check_vectors(y).map_err(|e| kernel_error("vectors", va.single, e))?;
+        run(py, n, || k::apply(x, y, inv, o)).map_err(|e| kernel_error("vectors", va.single, e))?;
         Ok(out.clone())
     }
     if is_f32(q) {
@@ -187,14 +195,12 @@ fn so3_to_matrix<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, out: Option<&Bound
 
 fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
     EulerSeq::parse(seq).map_err(|e| match e {
-        rotkit::Error::BadSequence(s) => {
-            pyo3::exceptions::PyValueError::new_err(format!("seq: {}", crate::errors::sequence_message(&s, Some(seq))))
-        }
+        rotkit::Error::BadSequence(s) => crate::errors::sequence_error(s, seq),
         e => value_error("seq", None, e),
     })
 }
 
-/// Checks an Euler sequence; raises `ValueError` naming `seq` if it is not one.
+/// Checks an Euler sequence; raises `SequenceError` naming `seq` if it is not one.
 #[pyfunction]
 fn euler_check(seq: &str) -> PyResult<(usize, bool)> {
     let s = parse_seq(seq)?;
@@ -313,7 +319,7 @@ fn so3_davenport_axes<'py>(py: Python<'py>, axes: &Bound<'py, PyAny>, n: usize) 
                 1 => imp::<$t, 3, 1>(py, axes),
                 2 => imp::<$t, 6, 2>(py, axes),
                 3 => imp::<$t, 9, 3>(py, axes),
-                _ => Err(pyo3::exceptions::PyValueError::new_err(format!("Expected up to 3 axes, got {n}"))),
+                _ => Err(crate::errors::new_err(crate::errors::Class::Sequence, format!("Expected up to 3 axes, got {n}"))),
             }
         };
     }
