@@ -27,8 +27,8 @@ import warnings
 import numpy as np
 
 from . import _rotkit as _rk
-from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
-from .exceptions import GimbalLockWarning
+from ._arrays import angles_in, angles_out, as_real, batch_shape, broadcast_pair, check_finite, common_dtype, flat, last_dim
+from .exceptions import GimbalLockWarning, NonFiniteError, OutOfRangeError, RotkitError, SequenceError, ShapeError
 
 __all__ = ["Rotation"]
 
@@ -81,34 +81,34 @@ def _gimbal(locked: bool, suppress: bool) -> None:
 def _batch_shape(num, shape) -> tuple:
     """The batch shape from scipy's ``num=`` or ``shape=`` (one of them, or neither for one rotation)."""
     if num is not None and shape is not None:
-        raise ValueError("Only one of `num` or `shape` can be specified.")
+        raise RotkitError("Only one of `num` or `shape` can be specified.")
     if shape is None:
         return () if num is None else (_num(num, "num"),)
     if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
         shape = (shape,)
     if not isinstance(shape, tuple) or not all(isinstance(d, (int, np.integer)) and not isinstance(d, bool) for d in shape):
-        raise ValueError(f"`shape` must be an int or a tuple of ints or None, got {shape!r}.")
+        raise RotkitError(f"`shape` must be an int or a tuple of ints or None, got {shape!r}.")
     if any(d < 0 for d in shape):
-        raise ValueError(f"`shape` must have non-negative entries, got {shape!r}.")
+        raise OutOfRangeError(f"`shape` must have non-negative entries, got {shape!r}.")
     return tuple(int(d) for d in shape)
 
 
 def _broadcast(sa: tuple, sb: tuple, message: str) -> tuple:
-    """``np.broadcast_shapes(sa, sb)``, or ValueError with ``message.format(sa, sb)``
+    """``np.broadcast_shapes(sa, sb)``, or ShapeError with ``message.format(sa, sb)``
     (which scipy's tests match); the message is only formatted on failure."""
     if sa == sb:
         return sa
     try:
         return np.broadcast_shapes(sa, sb)
     except ValueError:
-        raise ValueError(message.format(sa, sb)) from None
+        raise ShapeError(message.format(sa, sb)) from None
 
 
 def _num(num, name: str) -> int:
     if isinstance(num, bool) or not isinstance(num, (int, np.integer)):
         raise TypeError(f"{name} must be an integer or None, got {type(num).__name__}")
     if num < 0:
-        raise ValueError(f"{name} must be non-negative, got {num}")
+        raise OutOfRangeError(f"{name} must be non-negative, got {num}")
     return int(num)
 
 
@@ -310,7 +310,7 @@ class Rotation(_rk._RotationBase):
         ...     rk.Rotation.from_quat([0, 0, 0, 0])
         ... except ValueError as err:
         ...     print(err)
-        quat[0]: ...zero norm...
+        quat: ...zero norm...
         """
         r = _from_quat1(quat, scalar_first, Rotation)
         if r is not None:
@@ -318,7 +318,7 @@ class Rotation(_rk._RotationBase):
         q = as_real(quat, "quat")
         nd = q.ndim
         if nd == 0 or q.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+            raise ShapeError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         # _rk gives (4,) for (4,) and (n, 4) for (n, 4): a reshape (a NumPy view, a
         # fifth of a single-rotation call) only for more leading dimensions. Given the
         # class, _rk also builds the Rotation (cheaper than from here).
@@ -399,14 +399,14 @@ class Rotation(_rk._RotationBase):
         ...     rk.Rotation.from_matrix(np.diag([1.0, 1.0, -1.0]))
         ... except ValueError as err:
         ...     print(err)
-        matrix[0]: ...determinant...
+        matrix: ...determinant...
         """
         r = _from_matrix1(matrix, Rotation)
         if r is not None:
             return r
         m = as_real(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
-            raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
+            raise ShapeError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
         if m.ndim == 2:  # one matrix: a (9,) row in, a (4,) row out
             return _rk.so3_from_matrix(m.reshape(9), Rotation)
         return _wrap(_rk.so3_from_matrix(flat(m, 9)).reshape(m.shape[:-2] + (4,)))
@@ -473,7 +473,7 @@ class Rotation(_rk._RotationBase):
             return r
         v = angles_in(rotvec, "rotvec", degrees)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+            raise ShapeError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
         if v.ndim <= 2:
             return _rk.so3_from_rotvec(v, Rotation)
         return _wrap(_rk.so3_from_rotvec(v).reshape(v.shape[:-1] + (4,)))
@@ -522,7 +522,7 @@ class Rotation(_rk._RotationBase):
         """
         p = as_real(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
-            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
+            raise ShapeError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
         r = _rk.so3_from_mrp(p)
         return _wrap(r if p.ndim <= 2 else r.reshape(p.shape[:-1] + (4,)))
 
@@ -615,7 +615,7 @@ class Rotation(_rk._RotationBase):
         if a.shape[-1] != len(seq):
             # The sequence is checked first (scipy's order of errors), then the shape.
             n_axes, _ = _rk.euler_check(seq)
-            raise ValueError(
+            raise ShapeError(
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got angles of shape {a.shape} for seq {seq!r} ({n_axes} axes)."
             )
@@ -698,7 +698,7 @@ class Rotation(_rk._RotationBase):
         except ValueError:
             ok = False
         if not ok:
-            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape[:-2] + (n, 3)} axes.")
+            raise ShapeError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape[:-2] + (n, 3)} axes.")
         check_finite(a, "angles")
         # Zero angles about the axes that complete the frame: a zero turn is the identity.
         dt = common_dtype(ax, a)
@@ -1227,7 +1227,7 @@ class Rotation(_rk._RotationBase):
                 raise TypeError(f"seq must be a str, got {type(seq).__name__}")
             n_axes, _ = _rk.euler_check(seq)  # names `seq` and what is wrong with it
             if n_axes != 3:
-                raise ValueError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
+                raise SequenceError(f"Expected 3 axes in `seq` to convert to Euler angles, got {seq!r} ({n_axes} axes).")
         q = self._quat
         ang, locked = _rk.so3_to_euler(seq, q)
         if locked and not suppress_warnings:
@@ -1299,7 +1299,7 @@ class Rotation(_rk._RotationBase):
         intrinsic = _order(order)
         ax, n = _davenport_axes(axes)
         if n != 3:
-            raise ValueError(f"Expected 3 axes, got {ax.shape[:-2] + (n, 3)}.")
+            raise SequenceError(f"Expected 3 axes, got {ax.shape[:-2] + (n, 3)}.")
         q = self._quat
         dt = q.dtype
         fa, fq, shape = broadcast_pair(ax.reshape(ax.shape[:-2] + (9,)).astype(dt, copy=False), q, 9, 4, ("axes", "rotations"))
@@ -1424,7 +1424,7 @@ class Rotation(_rk._RotationBase):
                 return r
         v = as_real(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+            raise ShapeError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
         # (a NaN or inf vector is rejected by the kernel, before it writes anything)
         q = self._quat
         if v.dtype != q.dtype:
@@ -1434,6 +1434,8 @@ class Rotation(_rk._RotationBase):
         _broadcast(sq, sv, "Cannot broadcast {} rotations to {} vectors: `vectors` must have batch "
                    "shape () or one that broadcasts with the rotations'.")
         a, b, shape = broadcast_pair(q, v, 4, 3, ("rotations", "vectors"))
+        if v.ndim == 1:
+            b = v  # one (3,) vector: the kernel's errors then name `vectors` without an index
         if out is None:
             return _rk.so3_apply(a, b, bool(inverse)).reshape(shape + (3,))
         _check_out(out, shape + (3,), q.dtype)
@@ -1601,17 +1603,17 @@ class Rotation(_rk._RotationBase):
             if n.shape == (1,):
                 n = n[0]
             elif n.ndim != 0:
-                raise ValueError(f"Array exponent must be a scalar, got shape {n.shape}.")
+                raise ShapeError(f"Array exponent must be a scalar, got shape {n.shape}.")
             t = as_real(n, "n")
             dt = common_dtype(q, t)
             q, t = q.astype(dt, copy=False), t.astype(dt, copy=False)
         else:
             t = as_real(n, "n").astype(q.dtype, copy=False)
             if t.ndim != 0:
-                raise ValueError(f"Array exponent must be a scalar, got shape {t.shape}.")
+                raise ShapeError(f"Array exponent must be a scalar, got shape {t.shape}.")
         tn = float(t)
         if not np.isfinite(tn):
-            raise ValueError(f"the exponent n must be finite, got {tn}")
+            raise NonFiniteError(f"the exponent n must be finite, got {tn}")
         if tn == -1 and q.dtype == self._quat.dtype:
             return self.inv()
         if tn == 1 and q.dtype == self._quat.dtype:
@@ -1825,10 +1827,10 @@ class Rotation(_rk._RotationBase):
             return r
         a, b = self._quat, other._quat
         tt = as_real(t, "t")
-        check_finite(tt, "t")
+        check_finite(tt, "t", rows=False)
         dt = common_dtype(a, b)
         a, b, tt = a.astype(dt, copy=False), b.astype(dt, copy=False), tt.astype(dt, copy=False)
-        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
+        shape = batch_shape([a.shape[:-1], b.shape[:-1], tt.shape], ("self", "other", "t"))
         fa = flat(a, 4) if a.ndim == 1 else flat(np.broadcast_to(a, shape + (4,)), 4)
         fb = flat(b, 4) if b.ndim == 1 else flat(np.broadcast_to(b, shape + (4,)), 4)
         ft = tt.reshape(1, 1) if tt.ndim == 0 else flat(np.broadcast_to(tt, shape)[..., None], 1)
@@ -2323,7 +2325,7 @@ def _order(order) -> bool:
         return False
     if order in ("i", "intrinsic"):
         return True
-    raise ValueError(
+    raise SequenceError(
         "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for intrinsic "
         f"sequences, got {order!r}"
     )
@@ -2336,11 +2338,13 @@ def _davenport_axes(axes) -> tuple[np.ndarray, int]:
     if ax.ndim == 1:
         ax = ax[None, :]
     if ax.shape[-1] != 3:
-        raise ValueError("Axes must be vectors of length 3.")
+        raise ShapeError("Axes must be vectors of length 3.")
     n = ax.shape[-2]
     if n < 1 or n > 3:
-        raise ValueError(f"Expected up to 3 axes, got {n}")
-    frames = _rk.so3_davenport_axes(flat(ax.reshape(ax.shape[:-2] + (3 * n,)), 3 * n), n)
+        raise SequenceError(f"Expected up to 3 axes, got {n}")
+    rows = ax.reshape(ax.shape[:-2] + (3 * n,))
+    # One set of axes goes in as a (3n,) row, so that its errors name `axes` without an index.
+    frames = _rk.so3_davenport_axes(rows if rows.ndim == 1 else flat(rows, 3 * n), n)
     return frames.reshape(ax.shape[:-2] + (3, 3)), n
 
 
@@ -2348,7 +2352,7 @@ def _check_out(out, shape, dtype) -> None:
     if not isinstance(out, np.ndarray):
         raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
     if out.shape != shape or out.dtype != dtype or not out.flags.c_contiguous or not out.flags.writeable:
-        raise ValueError(
+        raise (ShapeError if out.shape != shape else RotkitError)(
             f"out must be a writeable C-contiguous array of shape {shape} and dtype {dtype}, "
             f"got shape {out.shape}, dtype {out.dtype}"
         )
