@@ -16,6 +16,7 @@ mod fmt;
 mod matrix;
 mod ops;
 
+#[cfg(feature = "std")] // (for the batch kernels)
 pub(crate) use algebra::normalize_lanes;
 
 use crate::lanes::Lane;
