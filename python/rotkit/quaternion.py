@@ -89,26 +89,32 @@ class Quaternion(_rk._QuaternionBase):
         return _wrap(out)
 
     # ------------------------------------------------------------------ components
+    # One quaternion's components are Python floats (as ``complex.real`` is); a batch's
+    # are arrays of the batch shape (views of the stored components).
     @property
-    def w(self) -> np.ndarray:
-        return self._q[..., 0]
+    def w(self):
+        q = self._q
+        return float(q[0]) if q.ndim == 1 else q[..., 0]
 
     @property
-    def x(self) -> np.ndarray:
-        return self._q[..., 1]
+    def x(self):
+        q = self._q
+        return float(q[1]) if q.ndim == 1 else q[..., 1]
 
     @property
-    def y(self) -> np.ndarray:
-        return self._q[..., 2]
+    def y(self):
+        q = self._q
+        return float(q[2]) if q.ndim == 1 else q[..., 2]
 
     @property
-    def z(self) -> np.ndarray:
-        return self._q[..., 3]
+    def z(self):
+        q = self._q
+        return float(q[3]) if q.ndim == 1 else q[..., 3]
 
     @property
-    def scalar(self) -> np.ndarray:
-        """The real part ``w``, shape ``(...)``."""
-        return self._q[..., 0]
+    def scalar(self):
+        """The real part ``w``: a float for one quaternion, an array ``(...)`` for a batch."""
+        return self.w
 
     @property
     def vector(self) -> np.ndarray:
@@ -288,6 +294,11 @@ class Quaternion(_rk._QuaternionBase):
         """``|q|``, computed without overflow; shape ``self.shape``."""
         r = self._unary(_rk.quat_norm, 1)
         return r[()] if r.ndim == 0 else r
+
+    def __abs__(self):
+        """``abs(q)`` is the norm ``|q|``: a float for one quaternion, an array for a batch."""
+        r = self._unary(_rk.quat_norm, 1)
+        return float(r) if r.ndim == 0 else r
 
     def norm2(self) -> np.ndarray:
         """``|q|² = q q*``, summed ``((x² + y²) + z²) + w²`` in f64 and rounded once."""
