@@ -27,7 +27,8 @@ def _fmt_quat(q: Sequence[float], prec: int | None) -> str:
     import rotkit as rk
 
     c = [_clean(v, prec) for v in q]
-    return rk.Quaternion(*c).format(prec) if prec is not None else str(rk.Quaternion(*c))
+    # format(), not str(): the CLI writes its own digits, whatever NumPy's print options are.
+    return rk.Quaternion(*c).format(prec)
 
 
 def _fmt_vec(v: Sequence[float], prec: int | None) -> str:

@@ -10,7 +10,7 @@ import numbers
 
 import numpy as np
 
-from . import _rotkit as _rk
+from . import _qformat, _rotkit as _rk
 from ._arrays import as_real, broadcast_pair, common_dtype, last_dim
 
 __all__ = ["Quaternion"]
@@ -377,12 +377,18 @@ class Quaternion(_rk._QuaternionBase):
 
     # ------------------------------------------------------------------ printing
     def __str__(self) -> str:
+        """The algebraic form ``w + xi + yj + zk``, each component rounded as NumPy prints
+        (``np.get_printoptions()``: ``precision``, ``floatmode``, ``suppress``); a large
+        batch is summarized as NumPy's are (``threshold``, ``edgeitems``). See
+        :mod:`rotkit._qformat`; ``format`` writes exact digits instead."""
         if self._q.ndim == 1:
-            return _rk.quat_format(*map(float, self._q))
-        return "[" + ", ".join(str(q) for q in self) + "]"
+            return _qformat.algebraic(self._q)
+        return _qformat.batch(self._q)
 
     def format(self, precision: int | None = None) -> str:
-        """The algebraic form with ``precision`` digits after the point."""
+        """The algebraic form with ``precision`` digits after the point, or without a
+        precision the shortest digits that give each component back exactly; NumPy's
+        print options do not apply."""
         if self._q.ndim != 1:
             return "[" + ", ".join(q.format(precision) for q in self) + "]"
         return _rk.quat_format(*map(float, self._q), precision)
