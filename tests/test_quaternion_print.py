@@ -14,6 +14,16 @@ import rotkit as rk
 
 Q = rk.Quaternion
 
+# NumPy's defaults: other tests (the docs tutorial's) change the global print options.
+DEFAULTS = dict(precision=8, threshold=1000, edgeitems=3, linewidth=75, suppress=False, nanstr="nan", infstr="inf",
+                floatmode="maxprec", sign="-", legacy=False)
+
+
+@pytest.fixture(autouse=True)
+def numpy_default_printoptions():
+    with np.printoptions(**DEFAULTS):
+        yield
+
 
 def test_str_of_a_square_rounds_away_the_last_bits():
     # (1 + 2i + 3j + 4k)² = (1 − 29) + 2·1·(2i + 3j + 4k): exactly -28 + 4i + 6j + 8k.
@@ -32,12 +42,8 @@ def test_str_follows_the_precision_of_the_print_options():
 
 
 def test_str_follows_set_printoptions():
-    saved = np.get_printoptions()
-    try:
-        np.set_printoptions(precision=2)
-        assert str(Q(math.pi, math.e, -math.sqrt(2), 0)) == "3.14 + 2.72i - 1.41j + 0k"
-    finally:
-        np.set_printoptions(**saved)
+    np.set_printoptions(precision=2)  # undone by the fixture's context
+    assert str(Q(math.pi, math.e, -math.sqrt(2), 0)) == "3.14 + 2.72i - 1.41j + 0k"
 
 
 @pytest.mark.parametrize(
