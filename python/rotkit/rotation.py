@@ -14,6 +14,7 @@ import numpy as np
 
 from . import _rotkit as _rk
 from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
+from ._rng import NOT_GIVEN as _NOT_GIVEN, generator as _rng_generator, scipy_signature as _scipy_signature
 from .exceptions import GimbalLockWarning
 
 __all__ = ["Rotation"]
@@ -252,16 +253,30 @@ class Rotation(_rk._RotationBase):
         return _wrap(q)
 
     @staticmethod
-    def random(num: int | None = None, rng=None, *, shape=None, random_state=None) -> "Rotation":
-        """Rotations uniformly distributed on SO(3) (normalized Gaussian quaternions).
+    @_scipy_signature("num", ("shape",))
+    def random(_num=None, _rng=_NOT_GIVEN, /, *, num=None, rng=_NOT_GIVEN, shape=None, random_state=_NOT_GIVEN) -> "Rotation":
+        """Rotations uniformly distributed on SO(3) (Haar measure): Gaussian 4-vectors,
+        normalized, drawn exactly as scipy 1.17 draws them, so the same seed gives the
+        same rotations.
 
-        ``rng`` is a seed, a ``numpy.random.Generator`` or ``RandomState``."""
-        if rng is None:
-            rng = random_state
-        shp = _batch_shape(num, shape)
-        g = rng if isinstance(rng, (np.random.Generator, np.random.RandomState)) else np.random.default_rng(rng)
-        q = g.normal(size=shp + (4,))
-        return Rotation.from_quat(q)
+        Parameters
+        ----------
+        num : int, optional
+            How many; None for one rotation. Or ``shape``, a batch shape.
+        rng : optional
+            By keyword, anything ``numpy.random.default_rng`` takes (an int seeds a new
+            ``Generator``; None draws fresh entropy). By position, the legacy meaning of
+            ``random_state``, as in scipy.
+        random_state : int, numpy.random.RandomState or Generator, optional
+            scipy's older name: an int seeds a new ``RandomState``; None is NumPy's global
+            ``RandomState``. With neither ``rng`` nor ``random_state`` the draws come from
+            that global state, so ``np.random.seed`` makes them repeatable (see
+            :mod:`rotkit._rng`)."""
+        if num is not None and _num is not None:
+            raise TypeError("random() got multiple values for argument 'num'")
+        g = _rng_generator("random", _rng, rng, random_state)
+        shp = _batch_shape(_num if num is None else num, shape)
+        return Rotation.from_quat(g.normal(size=shp + (4,)))
 
     @staticmethod
     def concatenate(rotations) -> "Rotation":

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
+from ._rng import NOT_GIVEN, generator, scipy_signature
 from ._arrays import angles_in, angles_out, as_real, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
 
 __all__ = ["Rotation2D", "complex_matrix"]
@@ -109,9 +110,19 @@ class Rotation2D:
         return _wrap(z)
 
     @classmethod
-    def random(cls, n: int | None = None, rng=None) -> "Rotation2D":
-        """Uniformly distributed rotations; ``rng`` is a seed or ``numpy.random.Generator``."""
-        g = np.random.default_rng(rng)
+    @scipy_signature("n", for_classmethod=True)
+    def random(cls, _n=None, _rng=NOT_GIVEN, /, *, n=None, rng=NOT_GIVEN, random_state=NOT_GIVEN) -> "Rotation2D":
+        """Uniformly distributed rotations: angles drawn uniformly from [−π, π).
+
+        ``n`` rotations, or one when None. ``rng`` and ``random_state`` choose the
+        generator as for :meth:`rotkit.Rotation.random` (scipy's rules): ``rng=`` by
+        keyword goes through ``numpy.random.default_rng``; by position, or as
+        ``random_state=``, an int seeds a ``RandomState``; with neither, NumPy's global
+        state is used (``np.random.seed`` makes the draws repeatable)."""
+        if n is not None and _n is not None:
+            raise TypeError("random() got multiple values for argument 'n'")
+        g = generator("random", _rng, rng, random_state)
+        n = _n if n is None else n
         t = g.uniform(-np.pi, np.pi, size=None if n is None else _count(n, "n"))
         return cls.from_angle(t)
 

@@ -1,0 +1,178 @@
+"""Issue 17, item 7: code written for scipy.spatial.transform.Rotation behaves the same
+with rotkit. scipy 1.17 (installed) is the oracle; where scipy has no answer (2D
+rotations) the expected values come from NumPy's generators directly."""
+
+import copy
+import gc
+import inspect
+import math
+import pickle
+import weakref
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as SR
+
+import rotkit as rk
+
+R = rk.Rotation
+
+
+def same_rotation(a, b, atol=4e-16):
+    """Quaternions equal up to sign, within ``atol`` per component."""
+    qa, qb = np.asarray(a), np.asarray(b)
+    sign = np.where(np.sum(qa * qb, axis=-1, keepdims=True) < 0, -1.0, 1.0)
+    np.testing.assert_allclose(qa, sign * qb, rtol=0, atol=atol)
+
+
+@pytest.fixture
+def global_state():
+    """Leave NumPy's global RandomState as it was."""
+    saved = np.random.get_state()
+    yield
+    np.random.set_state(saved)
+
+
+# ---------------------------------------------------------------- Rotation.random
+
+
+@pytest.mark.parametrize("size", [dict(), dict(num=1), dict(num=7), dict(shape=(2, 3)), dict(num=0)])
+def test_random_with_an_int_rng_is_scipys_bit_for_bit(size):
+    np.testing.assert_array_equal(R.random(rng=1234, **size).as_quat(), SR.random(rng=1234, **size).as_quat())
+
+
+def test_random_of_many_is_scipys_bit_for_bit():
+    np.testing.assert_array_equal(R.random(10_000, rng=5).as_quat(), SR.random(10_000, rng=5).as_quat())
+
+
+def test_random_with_a_generator_draws_what_scipy_draws_and_advances_it_alike():
+    g1, g2 = np.random.default_rng(99), np.random.default_rng(99)
+    np.testing.assert_array_equal(R.random(5, rng=g1).as_quat(), SR.random(5, rng=g2).as_quat())
+    np.testing.assert_array_equal(R.random(rng=g1).as_quat(), SR.random(rng=g2).as_quat())
+    assert g1.random() == g2.random()
+
+
+def test_random_with_a_generator_draws_normal_four_vectors():
+    # The law behind it (Shoemake; scipy's method): normalized Gaussian 4-vectors.
+    g = np.random.default_rng(3).normal(size=(4, 4))
+    same_rotation(R.random(4, rng=3).as_quat(), g / np.linalg.norm(g, axis=1, keepdims=True), atol=1e-15)
+
+
+@pytest.mark.parametrize("seed", [0, 42, np.int64(7)])
+def test_random_state_int_is_a_legacy_randomstate(seed):
+    want = SR.random(6, random_state=seed).as_quat()
+    np.testing.assert_array_equal(R.random(6, random_state=seed).as_quat(), want)
+    # ... which is RandomState(seed), not default_rng(seed):
+    g = np.random.RandomState(seed).normal(size=(6, 4))
+    same_rotation(want, g / np.linalg.norm(g, axis=1, keepdims=True), atol=1e-15)
+    assert not np.allclose(R.random(6, rng=seed).as_quat(), want)
+
+
+def test_random_state_randomstate_is_used_as_it_is():
+    a, b = np.random.RandomState(11), np.random.RandomState(11)
+    np.testing.assert_array_equal(R.random(3, random_state=a).as_quat(), SR.random(3, random_state=b).as_quat())
+    assert a.random_sample() == b.random_sample()
+    g1, g2 = np.random.default_rng(4), np.random.default_rng(4)
+    np.testing.assert_array_equal(R.random(3, random_state=g1).as_quat(), SR.random(3, random_state=g2).as_quat())
+
+
+def test_rng_by_position_keeps_the_legacy_meaning_as_scipy():
+    # scipy passes a positional second argument on unnormalized: an int is RandomState(int).
+    np.testing.assert_array_equal(R.random(4, 42).as_quat(), SR.random(4, 42).as_quat())
+    np.testing.assert_array_equal(R.random(4, 42).as_quat(), R.random(4, random_state=42).as_quat())
+    g1, g2 = np.random.default_rng(8), np.random.default_rng(8)
+    np.testing.assert_array_equal(R.random(4, g1).as_quat(), SR.random(4, g2).as_quat())
+
+
+def test_rng_by_keyword_takes_what_default_rng_takes():
+    # (a bit generator is state: each side gets its own)
+    for make in (lambda: np.random.SeedSequence(5), lambda: np.random.PCG64(5)):
+        np.testing.assert_array_equal(R.random(2, rng=make()).as_quat(), SR.random(2, rng=make()).as_quat())
+
+
+def test_random_without_rng_draws_from_the_global_state(global_state):
+    np.random.seed(0)
+    a = R.random(3).as_quat()
+    after_rk = np.random.random_sample()
+    np.random.seed(0)
+    b = SR.random(3).as_quat()
+    after_scipy = np.random.random_sample()
+    np.testing.assert_array_equal(a, b)
+    assert after_rk == after_scipy
+    np.random.seed(1)
+    single = R.random()
+    np.random.seed(1)
+    np.testing.assert_array_equal(single.as_quat(), SR.random().as_quat())
+    assert single.single
+
+
+@pytest.mark.parametrize("state", [None, np.random])
+def test_random_state_none_is_the_global_state(global_state, state):
+    np.random.seed(12)
+    a = R.random(2, random_state=state).as_quat()
+    np.random.seed(12)
+    np.testing.assert_array_equal(a, SR.random(2, random_state=state).as_quat())
+
+
+def test_rng_none_by_keyword_is_fresh_entropy_and_leaves_the_global_state(global_state):
+    np.random.seed(3)
+    before = np.random.get_state()[1].copy()
+    a, b = R.random(2, rng=None).as_quat(), R.random(2, rng=None).as_quat()
+    assert not np.array_equal(a, b)
+    np.testing.assert_array_equal(np.random.get_state()[1], before)
+
+
+def test_random_refuses_two_generators():
+    with pytest.raises(TypeError, match="multiple values for argument now known as `rng`"):
+        R.random(2, rng=1, random_state=1)
+    with pytest.raises(TypeError, match="multiple values for argument now known as `rng`"):
+        R.random(2, 1, rng=1)
+    with pytest.raises(TypeError, match="multiple values for argument 'num'"):
+        R.random(2, num=2)
+    with pytest.raises(TypeError):
+        R.random(2, 1, 3)
+
+
+@pytest.mark.parametrize("bad", ["seed", 3.0])
+def test_random_state_of_the_wrong_kind_names_the_argument(bad):
+    with pytest.raises(ValueError, match="random_state must be None, an int"):
+        R.random(2, random_state=bad)
+    with pytest.raises(ValueError):
+        SR.random(2, random_state=bad)  # scipy refuses it too
+
+
+def test_random_has_scipys_signature():
+    names = lambda f: [(p.name, p.kind) for p in inspect.signature(f).parameters.values()]  # noqa: E731
+    assert names(R.random) == names(SR.random)
+
+
+# ---------------------------------------------------------------- Rotation2D.random
+
+
+def test_rotation2d_random_with_an_int_rng_is_default_rng():
+    want = np.random.default_rng(21).uniform(-np.pi, np.pi, 5)
+    np.testing.assert_array_equal(rk.Rotation2D.random(5, rng=21).as_angle(), want)
+
+
+def test_rotation2d_random_state_and_position_are_legacy_randomstate():
+    want = np.random.RandomState(21).uniform(-np.pi, np.pi, 5)
+    np.testing.assert_array_equal(rk.Rotation2D.random(5, random_state=21).as_angle(), want)
+    np.testing.assert_array_equal(rk.Rotation2D.random(5, 21).as_angle(), want)
+
+
+def test_rotation2d_random_without_rng_draws_from_the_global_state(global_state):
+    np.random.seed(5)
+    a = rk.Rotation2D.random(4).as_angle()
+    np.random.seed(5)
+    np.testing.assert_array_equal(a, np.random.uniform(-np.pi, np.pi, 4))
+    np.random.seed(5)
+    one = rk.Rotation2D.random()
+    assert one.single
+    np.random.seed(5)
+    assert one.as_angle() == np.random.uniform(-np.pi, np.pi)
+
+
+def test_rotation2d_random_refuses_two_generators():
+    with pytest.raises(TypeError, match="multiple values"):
+        rk.Rotation2D.random(2, rng=1, random_state=1)
+    assert [p.name for p in inspect.signature(rk.Rotation2D.random).parameters.values()] == ["n", "rng", "random_state"]
