@@ -176,3 +176,77 @@ def test_rotation2d_random_refuses_two_generators():
     with pytest.raises(TypeError, match="multiple values"):
         rk.Rotation2D.random(2, rng=1, random_state=1)
     assert [p.name for p in inspect.signature(rk.Rotation2D.random).parameters.values()] == ["n", "rng", "random_state"]
+
+
+# ---------------------------------------------------------------- new attributes
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: R.from_rotvec([0.1, 0.2, 0.3]),
+        lambda: R.from_rotvec(np.array([0.1, 0.2, 0.3])) * R.from_rotvec(np.array([0.3, 0.2, 0.1])),  # compiled path
+        lambda: R.from_rotvec(np.array([0.1, 0.2, 0.3])).inv(),
+        lambda: R.random(4, rng=0),
+        lambda: rk.Quaternion(1, 2, 3, 4),
+        lambda: rk.Quaternion(1, 2, 3, 4) * rk.Quaternion(0, 1, 0, 0),
+        lambda: rk.Rotation2D.from_angle([0.1, 0.2]),
+    ],
+    ids=["rotation", "product", "inverse", "batch", "quaternion", "quaternion product", "rotation2d"],
+)
+def test_instances_take_new_attributes_which_copies_and_pickles_keep(make):
+    x = make()
+    x.wx_rot = {"frame": "base"}  # what weldx does with setattr
+    setattr(x, "other", 3)
+    assert x.wx_rot == {"frame": "base"} and x.other == 3
+    for y in (copy.copy(x), copy.deepcopy(x), pickle.loads(pickle.dumps(x))):
+        assert type(y) is type(x)
+        assert y.wx_rot == {"frame": "base"} and y.other == 3
+    deep = copy.deepcopy(x)
+    assert deep.wx_rot is not x.wx_rot
+    assert weakref.ref(x)() is x
+
+
+def test_operation_results_start_without_attributes():
+    r = R.from_rotvec([0.1, 0.2, 0.3])
+    r.tag = 1
+    for y in (r.inv(), r * r, r ** 1, r ** 2, R.concatenate([r, r])[0]):
+        assert not hasattr(y, "tag")
+
+
+def test_a_rotation_with_an_attribute_that_refers_to_itself_is_collected():
+    r = R.from_rotvec(np.array([0.1, 0.2, 0.3])) * R.from_rotvec(np.array([0.3, 0.2, 0.1]))
+    r.me = r
+    ref = weakref.ref(r)
+    del r
+    gc.collect()
+    assert ref() is None
+
+
+def test_older_pickle_states_still_load():
+    quat = np.array([0.0, 0.0, 0.6, 0.8])
+    for state in ((quat, True), (quat, True, None), (quat, True, quat.astype(np.float32))):
+        r = R.__new__(R)
+        r.__setstate__(state)
+        np.testing.assert_array_equal(r._quat, quat)
+        assert r.__dict__ == {}
+
+
+class Tagged(R):
+    """A user subclass, as third-party code writes them."""
+
+    def __init__(self, quat, label="none"):
+        super().__init__(quat)
+        self.label = label
+
+
+def test_a_user_subclass_keeps_working():
+    t = Tagged([0, 0, 0.6, 0.8], label="arm")
+    assert isinstance(t, R) and t.label == "arm"
+    np.testing.assert_allclose(t.as_quat(), [0, 0, 0.6, 0.8], rtol=0, atol=1e-16)
+    for y in (copy.copy(t), copy.deepcopy(t), pickle.loads(pickle.dumps(t))):
+        assert type(y) is Tagged and y.label == "arm"
+        np.testing.assert_array_equal(y.as_quat(), t.as_quat())
+    # Operations give plain rotations, as scipy's do for its subclasses.
+    assert type(t * t) is R and type(t.inv()) is R
+    same_rotation((t * t).as_quat(), (SR.from_quat([0, 0, 0.6, 0.8]) ** 2).as_quat())

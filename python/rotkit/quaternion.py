@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import copy as _copy
 import numbers
 
 import numpy as np
@@ -51,7 +52,8 @@ class Quaternion(_rk._QuaternionBase):
     """
 
     # `_q` (w, x, y, z) is an attribute of the compiled base class, as Rotation's `_quat`.
-    __slots__ = ()
+    # No __slots__: instances take new attributes (as Rotation's, see there), which
+    # copies and pickles keep.
     __array_priority__ = 100  # make ndarray * Quaternion defer to __rmul__
 
     def __init__(self, w, x=0.0, y=0.0, z=0.0):
@@ -364,16 +366,24 @@ class Quaternion(_rk._QuaternionBase):
             yield self[i]
 
     def copy(self) -> "Quaternion":
-        return _wrap(self._q.copy())
+        """A copy of the components (and of any attributes set on the instance)."""
+        q = _wrap(self._q.copy())
+        if self.__dict__:
+            q.__dict__.update(self.__dict__)
+        return q
 
     def __copy__(self):
         return self.copy()
 
     def __deepcopy__(self, memo):
-        return self.copy()
+        q = self.copy()
+        memo[id(self)] = q
+        if q.__dict__:
+            q.__dict__.update(_copy.deepcopy(self.__dict__, memo))
+        return q
 
     def __reduce__(self):
-        return (Quaternion.from_wxyz, (self._q,))
+        return (Quaternion.from_wxyz, (self._q,), self.__dict__ or None)
 
     # ------------------------------------------------------------------ printing
     def __str__(self) -> str:

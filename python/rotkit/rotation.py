@@ -7,6 +7,7 @@ A ``Rotation`` stores unit quaternions of shape ``(..., 4)`` in scalar-last orde
 
 from __future__ import annotations
 
+import copy as _copy
 import math
 import warnings
 
@@ -124,7 +125,10 @@ class Rotation(_rk._RotationBase):
     # given, so that every reader computes from the exact rotation given, and keeps
     # their normalized value (scipy's) for `as_quat` where it differs. Indexing,
     # assignment, concatenation, copies, pickles and `inv` carry it.
-    __slots__ = ("__weakref__",)
+    #
+    # No __slots__: instances take new attributes, as scipy's do (third-party code
+    # such as weldx tags rotations with `setattr`). Copies and pickles keep them (scipy's
+    # drop them); results of operations start without.
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
         q = as_real(quat, "quat")
@@ -451,7 +455,8 @@ class Rotation(_rk._RotationBase):
         if tn == -1 and q.dtype == self._quat.dtype:
             return self.inv()
         if tn == 1 and q.dtype == self._quat.dtype:
-            return self.__copy__()
+            o = self._quat_out
+            return _wrap(q.copy(), None if o is None else o.copy())
         if tn == -1:
             return _wrap(_rk.so3_inverse(q).reshape(q.shape))
         if tn == 1:
@@ -586,6 +591,11 @@ class Rotation(_rk._RotationBase):
             yield self[i]
 
     def __getstate__(self):
+        # (quat, single[, quat_out[, attributes]]): the first two are scipy's state, and
+        # older rotkit pickles have two or three items.
+        d = self.__dict__
+        if d:
+            return (self._quat, self._quat.ndim == 1, self._quat_out, dict(d))
         if self._quat_out is None:
             return (self._quat, self._quat.ndim == 1)
         return (self._quat, self._quat.ndim == 1, self._quat_out)
@@ -595,13 +605,26 @@ class Rotation(_rk._RotationBase):
         self._quat = np.array(quat, copy=True)
         if len(state) > 2 and state[2] is not None:
             self._quat_out = np.array(state[2], copy=True)
+        if len(state) > 3:
+            self.__dict__.update(state[3])
 
     def __copy__(self):
+        """A copy of the same class, with copies of the arrays and the same attributes."""
         o = self._quat_out
-        return _wrap(self._quat.copy(), None if o is None else o.copy())
+        r = _new(type(self))
+        r._quat = self._quat.copy()
+        if o is not None:
+            r._quat_out = o.copy()
+        if self.__dict__:
+            r.__dict__.update(self.__dict__)
+        return r
 
     def __deepcopy__(self, memo):
-        return self.__copy__()
+        r = self.__copy__()
+        memo[id(self)] = r
+        if r.__dict__:
+            r.__dict__.update(_copy.deepcopy(self.__dict__, memo))
+        return r
 
     def __repr__(self) -> str:
         m = f"{self.as_matrix()!r}".splitlines()

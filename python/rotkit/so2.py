@@ -69,7 +69,9 @@ class Rotation2D:
     (2.732050807568877-0.7320508075688775j)
     """
 
-    __slots__ = ("_z",)
+    # `_z` in a slot for speed; `__dict__` so that instances take new attributes, as
+    # Rotation's do (copies and pickles keep them).
+    __slots__ = ("_z", "__dict__", "__weakref__")
     _z: np.ndarray  # the unit complex numbers as (..., 2) rows [re, im]
 
     def __init__(self, *args, **kwargs):
@@ -232,7 +234,7 @@ class Rotation2D:
             yield self[i]
 
     def __reduce__(self):
-        return (_wrap, (self._z,))
+        return (_wrap, (self._z,), self.__dict__ or None)
 
     def __repr__(self) -> str:
         return f"Rotation2D.from_angle({np.array2string(np.asarray(self.as_angle()), separator=', ')})"
