@@ -178,6 +178,74 @@ def test_rotation2d_random_refuses_two_generators():
     assert [p.name for p in inspect.signature(rk.Rotation2D.random).parameters.values()] == ["n", "rng", "random_state"]
 
 
+def test_approx_equal_takes_a_scipy_rotation():
+    v = [[0.1, 0.2, 0.3], [0.3, 0.2, 0.1]]
+    np.testing.assert_array_equal(R.from_rotvec(v).approx_equal(SR.from_rotvec(v)), [True, True])
+    assert R.from_rotvec(v[0]).angle_to(SR.from_rotvec(v[1])) == pytest.approx(R.from_rotvec(v[0]).angle_to(R.from_rotvec(v[1])), abs=1e-15)
+
+
+# ---------------------------------------------------------------- composing with scipy rotations
+
+
+def test_scipy_gives_way_to_other_types_in_mul():
+    # What makes scipy * rotkit possible: scipy returns NotImplemented, so Python asks
+    # rotkit's __rmul__ (scipy issue 21541).
+    assert SR.identity().__mul__(R.identity()) is NotImplemented
+
+
+@pytest.mark.parametrize("sa, sb", [((), ()), ((), (3,)), ((3,), ()), ((3,), (3,)), ((2, 1), (1, 3)), ((1,), ())])
+def test_rotkit_and_scipy_rotations_compose_either_way(sa, sb):
+    rng = np.random.default_rng(17)
+    va, vb = rng.normal(size=sa + (3,)), rng.normal(size=sb + (3,))
+    want_ab = (SR.from_rotvec(va) * SR.from_rotvec(vb)).as_quat()
+    for got in (R.from_rotvec(va) * SR.from_rotvec(vb), SR.from_rotvec(va) * R.from_rotvec(vb)):
+        assert type(got) is R
+        assert got.shape == np.broadcast_shapes(sa, sb)
+        assert got.single == (sa == () and sb == ())
+        same_rotation(got.as_quat(), want_ab, atol=8e-16)
+
+
+def test_composing_with_something_else_is_still_a_type_error():
+    with pytest.raises(TypeError):
+        R.identity() * np.eye(3)
+    with pytest.raises(TypeError):
+        "R" * R.identity()
+
+
+# ---------------------------------------------------------------- from_quat(Quaternion)
+
+
+@pytest.mark.parametrize("scalar_first", [False, True])
+def test_from_quat_reads_a_quaternion_as_w_x_y_z(scalar_first):
+    q = rk.Quaternion(1, 2, 3, 4)  # w = 1
+    want = np.array([2, 3, 4, 1]) / math.sqrt(30)  # x, y, z, w normalized
+    r = R.from_quat(q, scalar_first=scalar_first)
+    assert r.single
+    np.testing.assert_allclose(r.as_quat(), want, rtol=0, atol=2e-16)
+    same_rotation(r.as_quat(), SR.from_quat([1, 2, 3, 4], scalar_first=True).as_quat())
+
+
+def test_from_quat_reads_a_batch_of_quaternions():
+    wxyz = np.random.default_rng(2).normal(size=(2, 3, 4))
+    r = R.from_quat(rk.Quaternion.from_wxyz(wxyz))
+    assert r.shape == (2, 3)
+    same_rotation(r.as_quat(), SR.from_quat(wxyz.reshape(-1, 4), scalar_first=True).as_quat().reshape(2, 3, 4))
+
+
+def test_the_constructor_reads_a_quaternion_too():
+    np.testing.assert_array_equal(R(rk.Quaternion(1, 2, 3, 4)).as_quat(), R.from_quat([2, 3, 4, 1]).as_quat())
+
+
+def test_from_quat_of_a_float32_quaternion_stays_float32():
+    q = rk.Quaternion.from_wxyz(np.array([0.5, 0.5, 0.5, 0.5], dtype=np.float32))
+    assert R.from_quat(q).as_quat().dtype == np.float32
+
+
+def test_from_quat_of_a_zero_quaternion_is_an_error():
+    with pytest.raises(ValueError, match="quat"):
+        R.from_quat(rk.Quaternion(0, 0, 0, 0))
+
+
 # ---------------------------------------------------------------- new attributes
 
 

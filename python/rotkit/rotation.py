@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy as _copy
 import math
+import sys
 import warnings
 
 import numpy as np
@@ -17,6 +18,7 @@ from . import _rotkit as _rk
 from ._arrays import angles_in, angles_out, as_real, broadcast_pair, check_finite, common_dtype, flat, last_dim
 from ._rng import NOT_GIVEN as _NOT_GIVEN, generator as _rng_generator, scipy_signature as _scipy_signature
 from .exceptions import GimbalLockWarning
+from .quaternion import Quaternion
 
 __all__ = ["Rotation"]
 
@@ -92,6 +94,26 @@ def _num(num, name: str) -> int:
     return int(num)
 
 
+def _from_scipy(other) -> "Rotation | None":
+    """``other`` as a rotkit Rotation if it is a ``scipy.spatial.transform.Rotation``,
+    else None. scipy is only looked up among the imported modules: if it was never
+    imported, ``other`` cannot be one of its rotations (and rotkit does not import it)."""
+    mod = sys.modules.get("scipy.spatial.transform")
+    if mod is not None and isinstance(other, getattr(mod, "Rotation", ())):
+        return Rotation.from_scipy(other)
+    return None
+
+
+def _rotation_arg(other, name: str = "other") -> "Rotation":
+    """``other`` as a rotkit Rotation (a scipy one is converted), or TypeError."""
+    if isinstance(other, Rotation):
+        return other
+    r = _from_scipy(other)
+    if r is None:
+        raise TypeError(f"{name} must be a Rotation, got {type(other).__name__}")
+    return r
+
+
 class Rotation(_rk._RotationBase):
     """Rotations in 3 dimensions, stored as unit quaternions.
 
@@ -131,6 +153,8 @@ class Rotation(_rk._RotationBase):
     # drop them); results of operations start without.
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
+        if isinstance(quat, Quaternion):  # its own order, w, x, y, z (see from_quat)
+            quat, scalar_first = quat._q, True
         q = as_real(quat, "quat")
         last_dim(q, 4, "quat", "quaternions")
         if normalize:
@@ -146,7 +170,13 @@ class Rotation(_rk._RotationBase):
     @staticmethod
     def from_quat(quat, *, scalar_first: bool = False) -> "Rotation":
         """From quaternions, shape ``(..., 4)``: ``x, y, z, w`` (or ``w, x, y, z`` with
-        ``scalar_first=True``), normalized. ValueError on a zero or non-finite one."""
+        ``scalar_first=True``), normalized. ValueError on a zero or non-finite one.
+
+        ``quat`` may also be a :class:`rotkit.Quaternion` (one or a batch), whose
+        components are read as what they are, ``w + xi + yj + zk``: it states its own
+        order, so ``scalar_first`` does not apply to it and is ignored."""
+        if isinstance(quat, Quaternion):
+            return Rotation.from_quat(quat._q, scalar_first=True)
         q = as_real(quat, "quat")
         nd = q.ndim
         if nd == 0 or q.shape[-1] != 4:
@@ -409,7 +439,9 @@ class Rotation(_rk._RotationBase):
         # Replaced below the class by a C method that takes one rotation each (the
         # common case in control loops) itself and calls this for everything else.
         if not isinstance(other, Rotation):
-            return NotImplemented
+            other = _from_scipy(other)  # rotkit * scipy is a rotkit Rotation
+            if other is None:
+                return NotImplemented
         a, b = self._quat, other._quat
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
@@ -418,6 +450,14 @@ class Rotation(_rk._RotationBase):
             _broadcast(sa, sb, "Cannot broadcast {} rotations in first to {} rotations in second object.")
         fa, fb, shape = broadcast_pair(a, b, 4, 4, ("self", "other"))
         return _wrap(_rk.so3_compose(fa, fb).reshape(shape + (4,)))
+
+    def __rmul__(self, other) -> "Rotation":
+        """``scipy_rotation * self``: scipy's ``__mul__`` gives way to this for any other
+        type, and the composition is a rotkit Rotation."""
+        o = _from_scipy(other)
+        if o is None:
+            return NotImplemented
+        return o * self
 
     def inv(self) -> "Rotation":
         """The inverse rotations."""
@@ -473,8 +513,7 @@ class Rotation(_rk._RotationBase):
 
     def angle_to(self, other: "Rotation") -> np.ndarray:
         """The geodesic angle to ``other`` in [0, π], accurate at tiny angles."""
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        other = _rotation_arg(other)
         a, b = self._quat, other._quat
         dt = common_dtype(a, b)
         fa, fb, shape = broadcast_pair(a.astype(dt, copy=False), b.astype(dt, copy=False), 4, 4, ("self", "other"))
@@ -483,8 +522,7 @@ class Rotation(_rk._RotationBase):
 
     def approx_equal(self, other: "Rotation", atol=None, degrees: bool = False) -> np.ndarray:
         """Whether the rotations are within ``atol`` (default 1e-8 rad) of ``other``."""
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        other = _rotation_arg(other)
         if atol is None:
             if degrees:
                 warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 radians.", stacklevel=2)
@@ -499,8 +537,7 @@ class Rotation(_rk._RotationBase):
     def slerp(self, other: "Rotation", t) -> "Rotation":
         """Spherical linear interpolation to ``other`` along the shorter arc, elementwise
         (``t`` broadcasts). ``t = 0`` gives ``self``, ``t = 1`` gives ``other``."""
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        other = _rotation_arg(other)
         a, b = self._quat, other._quat
         if type(t) is float and a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
             # One rotation each and a Python float: straight to the kernel.
