@@ -178,6 +178,51 @@ def test_rotation2d_random_refuses_two_generators():
     assert [p.name for p in inspect.signature(rk.Rotation2D.random).parameters.values()] == ["n", "rng", "random_state"]
 
 
+# ---------------------------------------------------------------- approx_equal
+
+SHAPES = [(), (1,), (3,), (2, 3), (1, 3), (2, 1)]
+
+
+def _broadcasts(sa, sb):
+    try:
+        np.broadcast_shapes(sa, sb)
+        return True
+    except ValueError:
+        return False
+
+
+@pytest.mark.parametrize("shape_a, shape_b", [(a, b) for a in SHAPES for b in SHAPES if _broadcasts(a, b)])
+def test_approx_equal_has_scipys_shape_and_values(shape_a, shape_b):
+    rng = np.random.default_rng(len(shape_a) * 10 + len(shape_b))
+    full = np.broadcast_shapes(shape_a, shape_b)
+    va = rng.normal(size=shape_a + (3,))
+    # b is a where a broadcasts to b's shape, with its first rotation moved off by 1e-3.
+    if full == shape_b:
+        vb = np.broadcast_to(va, full + (3,)).copy()
+        vb.reshape(-1, 3)[0] += 1e-3
+    else:
+        vb = rng.normal(size=shape_b + (3,))
+    ra, rb, sa, sb = R.from_rotvec(va), R.from_rotvec(vb), SR.from_rotvec(va), SR.from_rotvec(vb)
+    got, want = ra.approx_equal(rb), sa.approx_equal(sb)
+    assert isinstance(got, np.ndarray) and got.dtype == np.bool_
+    assert got.shape == want.shape
+    np.testing.assert_array_equal(got, want)
+    for atol in (1e-2, 0.1):
+        np.testing.assert_array_equal(ra.approx_equal(rb, atol=atol), sa.approx_equal(sb, atol=atol))
+        np.testing.assert_array_equal(ra.approx_equal(rb, atol=atol, degrees=True), sa.approx_equal(sb, atol=atol, degrees=True))
+
+
+def test_approx_equal_of_two_single_rotations_is_an_array_of_one():
+    r = R.from_rotvec([0.1, 0.2, 0.3])
+    assert r.approx_equal(r).shape == (1,) and r.approx_equal(r)[0]
+    assert r.approx_equal(r).shape == SR.from_rotvec([0.1, 0.2, 0.3]).approx_equal(SR.from_rotvec([0.1, 0.2, 0.3])).shape
+
+
+def test_approx_equal_of_shapes_that_do_not_broadcast():
+    with pytest.raises(ValueError, match="broadcastable"):
+        R.identity(2).approx_equal(R.identity(3))
+
+
 def test_approx_equal_takes_a_scipy_rotation():
     v = [[0.1, 0.2, 0.3], [0.3, 0.2, 0.1]]
     np.testing.assert_array_equal(R.from_rotvec(v).approx_equal(SR.from_rotvec(v)), [True, True])
@@ -318,3 +363,19 @@ def test_a_user_subclass_keeps_working():
     # Operations give plain rotations, as scipy's do for its subclasses.
     assert type(t * t) is R and type(t.inv()) is R
     same_rotation((t * t).as_quat(), (SR.from_quat([0, 0, 0.6, 0.8]) ** 2).as_quat())
+
+
+# ---------------------------------------------------------------- other habits
+
+
+def test_concatenate_of_one_rotation_is_a_copy_of_it():
+    r = R.from_rotvec([0.1, 0.2, 0.3])
+    c = R.concatenate(r)
+    s = SR.concatenate(SR.from_rotvec([0.1, 0.2, 0.3]))
+    assert c.single and c.single == s.single and c.as_quat().shape == s.as_quat().shape
+    assert c is not r
+    np.testing.assert_array_equal(c.as_quat(), r.as_quat())
+    b = R.random(3, rng=0)
+    cb = R.concatenate(b)
+    cb[0] = R.identity()
+    assert not np.array_equal(b[0].as_quat(), cb[0].as_quat())

@@ -315,9 +315,9 @@ class Rotation(_rk._RotationBase):
     @staticmethod
     def concatenate(rotations) -> "Rotation":
         """Join rotations (single or batched) into one batch."""
-        if isinstance(rotations, Rotation):
+        if isinstance(rotations, Rotation):  # a copy, single or not, as scipy
             o = rotations._quat_out
-            return _wrap(np.atleast_2d(rotations._quat).copy(), None if o is None else np.atleast_2d(o).copy())
+            return _wrap(rotations._quat.copy(), None if o is None else o.copy())
         rots = list(rotations)
         if not all(isinstance(r, Rotation) for r in rots):
             raise TypeError("input must contain Rotation objects only")
@@ -521,7 +521,10 @@ class Rotation(_rk._RotationBase):
         return m[()] if m.ndim == 0 else m
 
     def approx_equal(self, other: "Rotation", atol=None, degrees: bool = False) -> np.ndarray:
-        """Whether the rotations are within ``atol`` (default 1e-8 rad) of ``other``."""
+        """Whether the rotations are within ``atol`` (default 1e-8 rad) of ``other``.
+
+        A boolean array of the broadcast shape of the two batches, and of shape ``(1,)``
+        when both are single rotations, as scipy's."""
         other = _rotation_arg(other)
         if atol is None:
             if degrees:
@@ -532,7 +535,7 @@ class Rotation(_rk._RotationBase):
         sa, sb = self._quat.shape[:-1], other._quat.shape[:-1]
         _broadcast(sa, sb, "Expected broadcastable shapes in both rotations, got {} rotations in first "
                    "and {} rotations in second object.")
-        return (other * self.inv()).magnitude() < atol
+        return np.atleast_1d((other * self.inv()).magnitude() < atol)
 
     def slerp(self, other: "Rotation", t) -> "Rotation":
         """Spherical linear interpolation to ``other`` along the shorter arc, elementwise
