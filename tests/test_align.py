@@ -111,12 +111,15 @@ def test_mean_rejects_bad_weights(weights, match):
         rk.Rotation.random(3, rng=0).mean(weights=weights)
 
 
-def test_mean_rejects_empty_and_non_unique():
+def test_mean_rejects_empty_and_warns_when_not_unique():
     with pytest.raises(ValueError, match="empty rotation set"):
         rk.Rotation.from_quat(np.zeros((0, 4))).mean()
-    # Two half-turn-apart rotations, equal weights: every rotation on the arc between is a mean.
-    with pytest.raises(ValueError, match="not unique"):
-        rk.Rotation.from_rotvec([[0, 0, 0], [np.pi, 0, 0]]).mean()
+    # Two half-turn-apart rotations, equal weights: every rotation on the arc between is a
+    # mean. scipy returns one of them (here the identity) without a word; rotkit returns
+    # the same one and warns (issue 17; tests/test_scipy_habits.py has the rest).
+    with pytest.warns(RuntimeWarning, match="not unique"):
+        m = rk.Rotation.from_rotvec([[0, 0, 0], [np.pi, 0, 0]]).mean()
+    assert m.magnitude() == 0.0
     with pytest.raises(ValueError, match="out of bounds"):
         rk.Rotation.random(3, rng=0).mean(axis=1)
     with pytest.raises(ValueError, match="must be None, int, or tuple"):

@@ -379,3 +379,95 @@ def test_concatenate_of_one_rotation_is_a_copy_of_it():
     cb = R.concatenate(b)
     cb[0] = R.identity()
     assert not np.array_equal(b[0].as_quat(), cb[0].as_quat())
+
+
+# ---------------------------------------------------------------- a mean that is not unique
+
+
+def _loss(quats, m, weights=None):
+    """Σ wᵢ ‖Aᵢ − M‖²_F of the rotation matrices: what the chordal mean minimizes."""
+    a = SR.from_quat(quats).as_matrix()
+    w = np.ones(len(a)) if weights is None else np.asarray(weights, float)
+    return float(np.sum(w * np.sum((a - SR.from_quat(m).as_matrix()) ** 2, axis=(1, 2))))
+
+
+half = {axis: SR.from_rotvec(np.pi * e).as_quat() for axis, e in zip("xyz", np.eye(3))}
+TIES = {
+    # exact quaternions: Σ q qᵀ is diagonal
+    "identity and i": [[0, 0, 0, 1], [1, 0, 0, 0]],
+    "identity and j": [[0, 0, 0, 1], [0, 1, 0, 0]],
+    "identity and k": [[0, 0, 0, 1], [0, 0, 1, 0]],
+    "i and j": [[1, 0, 0, 0], [0, 1, 0, 0]],
+    "j and k": [[0, 1, 0, 0], [0, 0, 1, 0]],
+    "i and k": [[1, 0, 0, 0], [0, 0, 1, 0]],
+    "k and j": [[0, 0, 1, 0], [0, 1, 0, 0]],
+    "1, i, j and k": [[0, 0, 0, 1], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]],
+    # made by the constructors, with cos(π/2) ≈ 6e-17 for w: diagonal to rounding
+    "identity and a half turn about x (rotvec)": [[0, 0, 0, 1], half["x"]],
+    "identity and a half turn about z (rotvec)": [[0, 0, 0, 1], half["z"]],
+    "identity and 180° about x (euler)": SR.from_euler("xyz", [[0, 0, 0], [180, 0, 0]], degrees=True).as_quat(),
+    "±90° about z (euler)": SR.from_euler("z", [[90], [-90]], degrees=True).as_quat(),
+    "±90° about x (rotvec)": SR.from_rotvec([[np.pi / 2, 0, 0], [-np.pi / 2, 0, 0]]).as_quat(),
+    "45° and −135° about z": SR.from_euler("z", [[45], [-135]], degrees=True).as_quat(),
+    "identity and diag(1, −1, −1)": SR.from_matrix([np.eye(3), np.diag([1.0, -1, -1])]).as_quat(),
+    "x90 and x90 then a half turn about y": np.array([SR.from_rotvec([np.pi / 2, 0, 0]).as_quat(),
+                                                     (SR.from_rotvec([np.pi / 2, 0, 0]) * SR.from_rotvec([0, np.pi, 0])).as_quat()]),
+}
+
+
+@pytest.mark.parametrize("name", list(TIES))
+def test_a_mean_that_is_not_unique_is_scipys_with_a_warning(name):
+    q = np.asarray(TIES[name], dtype=float)
+    with pytest.warns(RuntimeWarning, match="mean rotation is not unique"):
+        m = R.from_quat(q).mean()
+    want = SR.from_quat(q).mean().as_quat()
+    assert m.single
+    same_rotation(m.as_quat(), want, atol=1e-15)
+
+
+def _half_turn_pairs():
+    rng = np.random.default_rng(31)
+    for _ in range(5):
+        a = SR.random(rng=rng)
+        axis = rng.normal(size=3)
+        yield np.array([a.as_quat(), (a * SR.from_rotvec(np.pi * axis / np.linalg.norm(axis))).as_quat()])
+    # Where LAPACK's Householder step swaps axes before it splits the matrix, scipy's choice
+    # differs from rotkit's too (scipy picks the half turn here, rotkit the identity).
+    yield np.array([[0, 0, 0, 1.0], half["y"]])
+    yield np.array([half["x"], half["y"]])
+
+
+@pytest.mark.parametrize("q", list(_half_turn_pairs()))
+def test_any_mean_of_two_rotations_half_a_turn_apart_is_as_good_as_scipys(q):
+    # scipy's choice in the plane of means is rounding noise of its LAPACK, which rotkit
+    # does not reproduce; both minimize the loss, which is 8 for any mean of two rotations
+    # π apart (tr(AᵢᵀM) = 4(qᵢ·m)² − 1 and (q₁·m)² + (q₂·m)² = 1).
+    with pytest.warns(RuntimeWarning, match="not unique"):
+        m = R.from_quat(q).mean().as_quat()
+    assert _loss(q, m) == pytest.approx(8.0, abs=1e-13)
+    assert _loss(q, SR.from_quat(q).mean().as_quat()) == pytest.approx(8.0, abs=1e-13)
+
+
+def test_the_warning_counts_the_groups_without_a_unique_mean():
+    q = np.array([[[0, 0, 0, 1], [1, 0, 0, 0]],  # not unique
+                  [[0, 0, 0, 1], [0, 0, np.sin(0.1), np.cos(0.1)]]])  # unique: 0.1 rad about z
+    with pytest.warns(RuntimeWarning, match="for 1 of the 2 groups"):
+        m = R.from_quat(q).mean(axis=1)
+    want = SR.from_quat(q).mean(axis=1).as_quat()
+    assert m.shape == (2,)
+    same_rotation(m.as_quat(), want, atol=1e-15)
+
+
+def test_unequal_weights_make_the_mean_unique_again():
+    q = np.array([[0, 0, 0, 1.0], [1, 0, 0, 0]])
+    m = R.from_quat(q).mean(weights=[1.0, 1.001])  # no warning (warnings are errors here)
+    same_rotation(m.as_quat(), [1, 0, 0, 0])
+    same_rotation(m.as_quat(), SR.from_quat(q).mean(weights=[1.0, 1.001]).as_quat())
+
+
+def test_a_float32_mean_that_is_not_unique_warns_too():
+    q = np.array([[0, 0, 0, 1], [1, 0, 0, 0]], dtype=np.float32)
+    with pytest.warns(RuntimeWarning, match="not unique"):
+        m = R.from_quat(q).mean()
+    assert m.as_quat().dtype == np.float32
+    same_rotation(m.as_quat(), SR.from_quat(q.astype(float)).mean().as_quat(), atol=1e-7)

@@ -9,6 +9,8 @@ scipy's where scipy has the same check.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from . import _rotkit as _rk
@@ -82,12 +84,34 @@ def mean(rot, weights=None, axis=None):
 
     The unit eigenvector of the largest eigenvalue of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley et al.
     2007), so the sign of each quaternion does not matter. ``weights`` broadcast to
-    the rotations' shape and must be non-negative, not all zero. A mean that is not
-    unique (e.g. two rotations π apart, equally weighted) raises ValueError.
+    the rotations' shape and must be non-negative, not all zero.
+
+    A mean that is not unique (the largest eigenvalue repeated, e.g. two rotations π
+    apart, equally weighted) is returned as scipy returns it, one of the equally good
+    means, with a RuntimeWarning saying so (scipy says nothing). The core chooses it
+    (``rotkit::so3::mean::chordal_mean_flagged``): for rotations about coordinate axes
+    the same one as scipy, elsewhere not necessarily.
     """
     _, wrap = _rotation_cls()
     q = rot._quat
-    out = _group_mean(q, 4, weights, axis, _rk.so3_mean)
+    not_unique = []
+
+    def kernel(x, w, groups):
+        out, n = _rk.so3_mean(x, w, groups)
+        not_unique.append((n, groups))
+        return out
+
+    out = _group_mean(q, 4, weights, axis, kernel)
+    n, groups = not_unique[0]
+    if n:
+        which = "" if groups == 1 else f" for {n} of the {groups} groups"
+        warnings.warn(
+            f"the mean rotation is not unique{which}: the largest eigenvalue of the weighted sum of "
+            "q q^T is repeated (e.g. two rotations 180 degrees apart with equal weights), so every "
+            "rotation in its eigenspace is a mean; returning one of them",
+            RuntimeWarning,
+            stacklevel=3,
+        )
     return wrap(out)
 
 

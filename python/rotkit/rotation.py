@@ -560,7 +560,9 @@ class Rotation(_rk._RotationBase):
 
     # ================================================================== statistics (see _align.py)
     def mean(self, weights=None, axis=None) -> "Rotation":
-        """The chordal L2 mean: the top eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (sign-independent)."""
+        """The chordal L2 mean: the top eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (sign-independent).
+        Where it is not unique (e.g. two rotations π apart, equally weighted) one of the
+        means is returned, as scipy does, with a RuntimeWarning (see ``rotkit._align.mean``)."""
         from ._align import mean
 
         return mean(self, weights=weights, axis=axis)

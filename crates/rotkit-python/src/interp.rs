@@ -15,6 +15,8 @@ macro_rules! dispatch {
 }
 
 type Out<'py> = PyResult<Bound<'py, PyAny>>;
+/// Means and the number of them that are not unique.
+type Mean<'py> = PyResult<(Bound<'py, PyAny>, usize)>;
 /// Reduced rotations and the indices into `left` and `right`.
 type Reduced<'py> = PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)>;
 /// Rotation, rssd and (optionally) sensitivity.
@@ -28,22 +30,23 @@ fn err_at(arg: &str, groups: usize) -> impl Fn((usize, rotkit::Error)) -> PyErr 
     move |(i, e)| if groups == 1 { value_error(arg, None, e) } else { batch_error(arg, (i, e)) }
 }
 
-/// Chordal means of `groups` equal consecutive groups of `(n, 4)` rotations.
+/// Chordal means of `groups` equal consecutive groups of `(n, 4)` rotations, and how
+/// many of those means are not unique (each then one of its equally good means).
 #[pyfunction]
 #[pyo3(signature = (q, weights, groups))]
-fn so3_mean<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>, groups: usize) -> Out<'py> {
-    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>, g: usize) -> Out<'py> {
+fn so3_mean<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>, groups: usize) -> Mean<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, q: &Bound<'py, PyAny>, w: Option<&Bound<'py, PyAny>>, g: usize) -> Mean<'py> {
         let qa = input::<T>("rotations", q, 4)?;
         let wa = w.map(|w| column::<T>("weights", w)).transpose()?;
         let x = rows::<T, 4>(&qa);
         let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
         let out = output::<T>(py, g, 4);
-        {
+        let not_unique = {
             let mut o = out.readwrite();
             let o = rows_mut::<T, 4>(&mut o);
-            run(py, x.len(), || k::mean_xyzw(x, ws, o)).map_err(err_at("rotations", g))?;
-        }
-        Ok(out.into_any())
+            run(py, x.len(), || k::mean_xyzw(x, ws, o)).map_err(err_at("rotations", g))?
+        };
+        Ok((out.into_any(), not_unique))
     }
     dispatch!(q, imp(py, q, weights, groups))
 }

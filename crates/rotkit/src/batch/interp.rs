@@ -24,19 +24,27 @@ fn o<T: Real>(u: UnitQuaternion<T>) -> Q<T> {
     u.quaternion().to_xyzw()
 }
 
-/// Chordal means of `out.len()` equal-sized consecutive groups of `q` (and of `weights`).
-/// A failure reports the group index.
-pub fn mean_xyzw<T: Real>(q: &[Q<T>], weights: Option<&[T]>, out: &mut [Q<T>]) -> Result<(), Fail> {
+/// Chordal means of `out.len()` equal-sized consecutive groups of `q` (and of `weights`),
+/// and how many of them are not unique (each is then one of its equally good means, see
+/// [`mean::chordal_mean_flagged`]). A failure reports the group index.
+pub fn mean_xyzw<T: Real>(q: &[Q<T>], weights: Option<&[T]>, out: &mut [Q<T>]) -> Result<usize, Fail> {
     let g = out.len();
     if g == 0 || !q.len().is_multiple_of(g) {
         return Err((0, Error::LengthMismatch { what: "rotations (a multiple of the groups)", expected: g, got: q.len() }));
     }
     let k = q.len() / g;
     let ids: Vec<usize> = (0..g).collect();
-    try_map(&ids, out, |&i| {
+    let mut res = vec![(Quaternion::one().to_xyzw(), true); g];
+    try_map(&ids, &mut res, |&i| {
         let u = unit(&q[i * k..(i + 1) * k]);
-        mean::chordal_mean(&u, weights.map(|w| &w[i * k..(i + 1) * k])).map(o)
-    })
+        mean::chordal_mean_flagged(&u, weights.map(|w| &w[i * k..(i + 1) * k])).map(|(m, unique)| (o(m), unique))
+    })?;
+    let mut not_unique = 0;
+    for (o, (m, unique)) in out.iter_mut().zip(res) {
+        *o = m;
+        not_unique += usize::from(!unique);
+    }
+    Ok(not_unique)
 }
 
 /// Each `p[i]` reduced by the groups `left` and `right` (empty: the identity), with the

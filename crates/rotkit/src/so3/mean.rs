@@ -4,7 +4,7 @@
 
 use super::UnitQuaternion;
 use crate::error::WeightError;
-use crate::linalg::sym_eig;
+use crate::linalg::sym_eig_lapack_ties;
 use crate::{Error, Quaternion, Real, Result};
 
 /// The weighted chordal L2 mean of rotations: the unit eigenvector of the largest
@@ -17,7 +17,7 @@ use crate::{Error, Quaternion, Real, Result};
 /// # Errors
 /// No rotations, a negative or non-finite weight, weights that sum to zero, or a
 /// mean that is not unique (the top eigenvalue is repeated, e.g. two rotations π apart
-/// with equal weights).
+/// with equal weights); [`chordal_mean_flagged`] returns one of the means then.
 ///
 /// ```
 /// use rotkit::UnitQuaternion;
@@ -28,6 +28,38 @@ use crate::{Error, Quaternion, Real, Result};
 /// assert!((m.angle_to(UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4).unwrap()) < 1e-12));
 /// ```
 pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> Result<UnitQuaternion<T>> {
+    match chordal_mean_flagged(q, weights)? {
+        (m, true) => Ok(m),
+        (_, false) => Err(Error::NotUnique { what: "the mean" }),
+    }
+}
+
+/// [`chordal_mean`], and whether it is unique. Where it is not (the top eigenvalue of
+/// `Σ wᵢ qᵢ qᵢᵀ` is repeated to a few ulps), every unit quaternion in that eigenspace
+/// minimizes the loss equally, and this returns the eigenvector the solver gives, with
+/// `false`: what scipy does, silently.
+///
+/// The matrix is built in `x, y, z, w` order, scipy's, and ties are resolved as LAPACK
+/// resolves them ([`sym_eig_lapack_ties`]). So where the matrix is diagonal to rounding
+/// (e.g. the identity and a half turn about x or z, or turns by ±θ about one axis) the
+/// mean is the one scipy returns. Elsewhere in a repeated eigenspace (the identity and a
+/// half turn about y made by `from_rotvec` is one such case, where LAPACK's Householder
+/// step swaps two axes; any half turn about a skew axis is another) the choice is
+/// rounding noise in both libraries, which depends on the LAPACK build, and they need
+/// not agree.
+///
+/// # Errors
+/// As [`chordal_mean`], except the mean that is not unique.
+///
+/// ```
+/// use rotkit::{Quaternion, UnitQuaternion};
+/// use rotkit::so3::mean::chordal_mean_flagged;
+/// let id = UnitQuaternion::<f64>::identity();
+/// let half_x = UnitQuaternion::try_new(Quaternion::new(0.0, 1.0, 0.0, 0.0)).unwrap(); // exactly i
+/// let (m, unique) = chordal_mean_flagged(&[id, half_x], None).unwrap();
+/// assert!(!unique && m.angle_to(id) == 0.0); // scipy's choice too
+/// ```
+pub fn chordal_mean_flagged<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> Result<(UnitQuaternion<T>, bool)> {
     if q.is_empty() {
         return Err(Error::TooFew { what: "rotations to average", min: 1, got: 0 });
     }
@@ -50,7 +82,7 @@ pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> 
             return Err(WeightError::NonFinite { index: i, value: w.to_f64().unwrap_or(f64::NAN) }.into());
         }
         total = total + w;
-        let a = u.quaternion().to_wxyz();
+        let a = u.quaternion().to_xyzw();
         for r in 0..4 {
             for c in r..4 {
                 k[r][c] = k[r][c] + w * a[r] * a[c];
@@ -65,14 +97,12 @@ pub fn chordal_mean<T: Real>(q: &[UnitQuaternion<T>], weights: Option<&[T]>) -> 
             k[r][c] = k[c][r];
         }
     }
-    let (vals, vecs) = sym_eig(&k);
+    let (vals, vecs) = sym_eig_lapack_ties(&k);
     // The eigenvalues sum to `total`; a top eigenvalue repeated to a few ulps means
     // every unit vector in a plane is an equally good mean.
-    if vals[3] - vals[2] <= T::c(64.0) * T::eps() * total {
-        return Err(Error::NotUnique { what: "the mean" });
-    }
-    let v = Quaternion::from_wxyz([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
-    UnitQuaternion::try_new(v)
+    let unique = vals[3] - vals[2] > T::c(64.0) * T::eps() * total;
+    let v = Quaternion::from_xyzw([vecs[0][3], vecs[1][3], vecs[2][3], vecs[3][3]]);
+    Ok((UnitQuaternion::try_new(v)?, unique))
 }
 
 /// The scalar part of `l · p · r`, the cosine of half the angle of the reduced rotation.
@@ -127,5 +157,22 @@ mod tests {
         assert!(chordal_mean(&[id], Some(&[-1.0])).is_err());
         assert!(chordal_mean(&[id], Some(&[0.0])).is_err());
         assert!(chordal_mean(&[id, half], None).is_err());
+    }
+
+    #[test]
+    fn mean_that_is_not_unique_is_flagged_and_is_still_a_mean() {
+        // Half turns about x and y: K = diag(½, ½, 0, 0) in x, y, z, w; every unit
+        // quaternion in the x-y plane is a mean. LAPACK's sort (and scipy) pick y.
+        // (exactly i and j: from an axis and π, w would be cos(π/2) ≈ 6e-17, not 0)
+        let hx = UnitQuaternion::try_new(Quaternion::new(0.0, 1.0, 0.0, 0.0)).unwrap();
+        let hy = UnitQuaternion::try_new(Quaternion::new(0.0, 0.0, 1.0, 0.0)).unwrap();
+        let (m, unique) = chordal_mean_flagged(&[hx, hy], None).unwrap();
+        assert!(!unique);
+        assert_eq!(m.angle_to(hy), 0.0);
+        // A clear mean is flagged unique and equals chordal_mean's.
+        let a = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.2f64).unwrap();
+        let (m, unique) = chordal_mean_flagged(&[a, hx], Some(&[2.0, 1.0])).unwrap();
+        assert!(unique);
+        assert_eq!(m.quaternion().to_xyzw(), chordal_mean(&[a, hx], Some(&[2.0, 1.0])).unwrap().quaternion().to_xyzw());
     }
 }
