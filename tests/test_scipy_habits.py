@@ -471,3 +471,21 @@ def test_a_float32_mean_that_is_not_unique_warns_too():
         m = R.from_quat(q).mean()
     assert m.as_quat().dtype == np.float32
     same_rotation(m.as_quat(), SR.from_quat(q.astype(float)).mean().as_quat(), atol=1e-7)
+
+
+def test_concatenate_and_reduce_take_scipy_rotations():
+    v = [[0.1, 0.2, 0.3], [0.3, -0.2, 0.1]]
+    c = R.concatenate([R.from_rotvec(v[0]), SR.from_rotvec(v[1]), SR.from_rotvec(v)])
+    assert type(c) is R and c.shape == (4,)
+    same_rotation(c.as_quat(), SR.from_rotvec(v + v).as_quat())
+    one = R.concatenate(SR.from_rotvec(v[0]))
+    assert type(one) is R and one.single
+    r = SR.from_rotvec(v)
+    got = R.from_rotvec(v).reduce(SR.create_group("O"), return_indices=True)
+    want = r.reduce(SR.create_group("O"), return_indices=True)
+    same_rotation(got[0].as_quat(), want[0].as_quat(), atol=1e-15)
+    np.testing.assert_array_equal(got[1], want[1])
+    with pytest.raises(TypeError, match="Rotation objects only"):
+        R.concatenate([R.identity(), np.eye(3)])
+    with pytest.raises(TypeError, match="left must be a Rotation"):
+        R.identity().reduce(np.eye(3))

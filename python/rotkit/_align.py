@@ -120,10 +120,12 @@ def reduce(rot, left=None, right=None, return_indices: bool = False):
     (scipy's ``Rotation.reduce``); ``None`` stands for the identity. With
     ``return_indices`` also the indices into ``left`` and ``right`` (``None`` where
     that group was not given)."""
-    Rotation, wrap = _rotation_cls()
-    for name, g in (("left", left), ("right", right)):
-        if g is not None and not isinstance(g, Rotation):
-            raise TypeError(f"{name} must be a Rotation or None, got {type(g).__name__}")
+    from .rotation import _rotation_arg
+
+    _, wrap = _rotation_cls()
+    # (a scipy Rotation, such as scipy's create_group, is converted)
+    left = None if left is None else _rotation_arg(left, "left")
+    right = None if right is None else _rotation_arg(right, "right")
     p = rot._quat
     if left is None and right is None:
         res = wrap(p.copy())

@@ -314,13 +314,17 @@ class Rotation(_rk._RotationBase):
 
     @staticmethod
     def concatenate(rotations) -> "Rotation":
-        """Join rotations (single or batched) into one batch."""
+        """Join rotations (single or batched; rotkit's or scipy's) into one batch. One
+        Rotation given alone comes back as a copy, as in scipy."""
+        if not isinstance(rotations, Rotation):
+            rotations = _from_scipy(rotations) or rotations
         if isinstance(rotations, Rotation):  # a copy, single or not, as scipy
             o = rotations._quat_out
             return _wrap(rotations._quat.copy(), None if o is None else o.copy())
-        rots = list(rotations)
-        if not all(isinstance(r, Rotation) for r in rots):
-            raise TypeError("input must contain Rotation objects only")
+        try:  # scipy rotations among them are converted
+            rots = [_rotation_arg(r) for r in rotations]
+        except TypeError:
+            raise TypeError("input must contain Rotation objects only") from None
         if not rots:
             return _wrap(np.zeros((0, 4)))
         outs = _outs(rots)
