@@ -238,7 +238,16 @@ case("complex_matrix", "wrong dtype (object)", lambda z: rk.complex_matrix(z), [
 
 # ------------------------------------------------------------ mean, align_vectors
 R3 = np.array([[0.0, 0, 0, 1], [0, 0, 1, 0], [0, 1, 0, 0]])
-case("Rotation.mean", "rotations that cancel", lambda: rot(np.array([Q1, [1.0, 0, 0, 0]])).mean(), [], NU, "not unique")
+
+
+def _warns_not_unique(f):
+    with pytest.warns(RuntimeWarning, match="not unique"):
+        return f()
+
+
+# (a mean that is not unique is returned, as scipy returns it, with a warning)
+case("Rotation.mean", "rotations that cancel", lambda: _warns_not_unique(lambda: rot(np.array([Q1, [1.0, 0, 0, 0]])).mean()), [],
+     Valid("one of the means, with a RuntimeWarning", lambda r: r.single))
 case("Rotation.mean", "empty batch", lambda: R.from_quat(np.zeros((0, 4))).mean(), [], SH, "empty rotation set")
 case("Rotation.mean", "negative weight", lambda w: rot(R3).mean(weights=w), [np.array([1.0, -1, 1])], OR, "weights.*non-negative")
 case("Rotation.mean", "NaN or inf weight", lambda w: rot(R3).mean(weights=w), [np.array([1.0, NAN, 1])], NF, "weights.*NaN")

@@ -498,9 +498,9 @@ def test_single_results_held_inline_read_as_arrays(dt):
     assert not r._quat.flags.writeable
     with pytest.raises(ValueError):
         r._quat[0] = 1.0
-    # Subclasses keep their class.
+    # Results of a subclass's operations are plain rotations, as scipy's.
     sa = _SubRotation(q[0])
-    assert type(sa * b) is _SubRotation and type(sa.inv()) is _SubRotation
+    assert type(sa * b) is rk.Rotation and type(sa.inv()) is rk.Rotation
     np.testing.assert_array_equal((sa * b).as_quat(), want)
     # An instance with nothing stored reads as an unset attribute.
     with pytest.raises(AttributeError):

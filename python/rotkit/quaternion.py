@@ -21,11 +21,12 @@ Examples
 
 from __future__ import annotations
 
+import copy as _copy
 import numbers
 
 import numpy as np
 
-from . import _rotkit as _rk
+from . import _qformat, _rotkit as _rk
 from ._arrays import as_real, batch_shape, broadcast_pair, common_dtype, last_dim
 from .exceptions import ShapeError
 
@@ -122,7 +123,8 @@ class Quaternion(_rk._QuaternionBase):
     """
 
     # `_q` (w, x, y, z) is an attribute of the compiled base class, as Rotation's `_quat`.
-    __slots__ = ()
+    # No __slots__: instances take new attributes (as Rotation's, see there), which
+    # copies and pickles keep.
     __array_priority__ = 100  # make ndarray * Quaternion defer to __rmul__
 
     def __init__(self, w, x=0.0, y=0.0, z=0.0):
@@ -262,6 +264,8 @@ class Quaternion(_rk._QuaternionBase):
         return _wrap(out)
 
     # ------------------------------------------------------------------ components
+    # One quaternion's components are Python floats (as ``complex.real`` is); a batch's
+    # are arrays of the batch shape (views of the stored components).
     @property
     def w(self) -> np.ndarray:
         """The scalar component ``w`` (the real part), shape ``shape``.
@@ -275,11 +279,12 @@ class Quaternion(_rk._QuaternionBase):
         >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).w
         array([1., 5.])
         """
-        return self._q[..., 0]
+        q = self._q
+        return float(q[0]) if q.ndim == 1 else q[..., 0]
 
     @property
     def x(self) -> np.ndarray:
-        """The ``i`` component ``x``, shape ``shape``.
+        """The ``i`` component ``x``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
         --------
@@ -290,11 +295,12 @@ class Quaternion(_rk._QuaternionBase):
         >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).x
         array([2., 6.])
         """
-        return self._q[..., 1]
+        q = self._q
+        return float(q[1]) if q.ndim == 1 else q[..., 1]
 
     @property
     def y(self) -> np.ndarray:
-        """The ``j`` component ``y``, shape ``shape``.
+        """The ``j`` component ``y``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
         --------
@@ -305,11 +311,12 @@ class Quaternion(_rk._QuaternionBase):
         >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).y
         array([3., 7.])
         """
-        return self._q[..., 2]
+        q = self._q
+        return float(q[2]) if q.ndim == 1 else q[..., 2]
 
     @property
     def z(self) -> np.ndarray:
-        """The ``k`` component ``z``, shape ``shape``.
+        """The ``k`` component ``z``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
         --------
@@ -320,11 +327,12 @@ class Quaternion(_rk._QuaternionBase):
         >>> rk.Quaternion.from_wxyz([[1, 2, 3, 4], [5, 6, 7, 8]]).z
         array([4., 8.])
         """
-        return self._q[..., 3]
+        q = self._q
+        return float(q[3]) if q.ndim == 1 else q[..., 3]
 
     @property
     def scalar(self) -> np.ndarray:
-        """The scalar (real) part ``w``, shape ``shape``; the same as :attr:`w`.
+        """The scalar (real) part ``w``, as :attr:`w`: a float for one quaternion, an array for a batch.
 
         Examples
         --------
@@ -332,7 +340,7 @@ class Quaternion(_rk._QuaternionBase):
         >>> print(rk.Quaternion(1, 2, 3, 4).scalar)
         1.0
         """
-        return self._q[..., 0]
+        return self.w
 
     @property
     def vector(self) -> np.ndarray:
@@ -501,7 +509,7 @@ class Quaternion(_rk._QuaternionBase):
         array([[ 1.,  2.,  3.,  4.],
                [-1., -2., -3., -4.]])
         """
-        r = _mul1(self, other)
+        r = _mul1(self, other, Quaternion)
         if r is not None:
             return r
         if type(other) is Quaternion:
@@ -794,7 +802,7 @@ class Quaternion(_rk._QuaternionBase):
         >>> print((c * c.conj()).format(6))
         1253.477524 + 0.000000i + 0.000000j + 0.000000k
         """
-        r = _conj1(self)
+        r = _conj1(self, Quaternion)
         if r is not None:
             return r
         a = self._q
@@ -830,6 +838,11 @@ class Quaternion(_rk._QuaternionBase):
         """
         r = self._unary(_rk.quat_norm, 1)
         return r[()] if r.ndim == 0 else r
+
+    def __abs__(self):
+        """``abs(q)`` is the norm ``|q|``: a float for one quaternion, an array for a batch."""
+        r = self._unary(_rk.quat_norm, 1)
+        return float(r) if r.ndim == 0 else r
 
     def norm2(self) -> np.ndarray:
         """The squared norm ``|q|² = q q* = w² + x² + y² + z²``.
@@ -1229,28 +1242,41 @@ class Quaternion(_rk._QuaternionBase):
         >>> c == q, c is q
         (True, False)
         """
-        return _wrap(self._q.copy())
+        q = _wrap(self._q.copy())
+        if self.__dict__:
+            q.__dict__.update(self.__dict__)
+        return q
 
     def __copy__(self):
         return self.copy()
 
     def __deepcopy__(self, memo):
-        return self.copy()
+        q = self.copy()
+        memo[id(self)] = q
+        if q.__dict__:
+            q.__dict__.update(_copy.deepcopy(self.__dict__, memo))
+        return q
 
     def __reduce__(self):
-        return (Quaternion.from_wxyz, (self._q,))
+        return (Quaternion.from_wxyz, (self._q,), self.__dict__ or None)
 
     # ------------------------------------------------------------------ printing
     def __str__(self) -> str:
+        """The algebraic form ``w + xi + yj + zk``, each component rounded as NumPy prints
+        (``np.get_printoptions()``: ``precision``, ``floatmode``, ``suppress``); a large
+        batch is summarized as NumPy's are (``threshold``, ``edgeitems``). See
+        :mod:`rotkit._qformat`; ``format`` writes exact digits instead."""
         if self._q.ndim == 1:
-            return _rk.quat_format(*map(float, self._q))
-        return "[" + ", ".join(str(q) for q in self) + "]"
+            return _qformat.algebraic(self._q)
+        return _qformat.batch(self._q)
 
     def format(self, precision: int | None = None) -> str:
         """The algebraic form ``w + xi + yj + zk`` with a fixed number of decimals.
 
         Every component is written with `precision` digits after the point, and the
         signs join the terms. A batch is written as a bracketed list.
+
+        NumPy's print options do not apply (``str`` follows them).
 
         Parameters
         ----------

@@ -22,13 +22,18 @@ array([0., 1., 0.])
 
 from __future__ import annotations
 
+import copy as _copy
+import math
+import sys
 import warnings
 
 import numpy as np
 
 from . import _rotkit as _rk
 from ._arrays import angles_in, angles_out, as_real, batch_shape, broadcast_pair, check_finite, common_dtype, flat, last_dim
+from ._rng import NOT_GIVEN as _NOT_GIVEN, generator as _rng_generator, scipy_signature as _scipy_signature
 from .exceptions import GimbalLockWarning, NonFiniteError, OutOfRangeError, RotkitError, SequenceError, ShapeError
+from .quaternion import Quaternion
 
 __all__ = ["Rotation"]
 
@@ -110,6 +115,26 @@ def _num(num, name: str) -> int:
     if num < 0:
         raise OutOfRangeError(f"{name} must be non-negative, got {num}")
     return int(num)
+
+
+def _from_scipy(other) -> "Rotation | None":
+    """``other`` as a rotkit Rotation if it is a ``scipy.spatial.transform.Rotation``,
+    else None. scipy is only looked up among the imported modules: if it was never
+    imported, ``other`` cannot be one of its rotations (and rotkit does not import it)."""
+    mod = sys.modules.get("scipy.spatial.transform")
+    if mod is not None and isinstance(other, getattr(mod, "Rotation", ())):
+        return Rotation.from_scipy(other)
+    return None
+
+
+def _rotation_arg(other, name: str = "other") -> "Rotation":
+    """``other`` as a rotkit Rotation (a scipy one is converted), or TypeError."""
+    if isinstance(other, Rotation):
+        return other
+    r = _from_scipy(other)
+    if r is None:
+        raise TypeError(f"{name} must be a Rotation, got {type(other).__name__}")
+    return r
 
 
 class Rotation(_rk._RotationBase):
@@ -214,9 +239,14 @@ class Rotation(_rk._RotationBase):
     # given, so that every reader computes from the exact rotation given, and keeps
     # their normalized value (scipy's) for `as_quat` where it differs. Indexing,
     # assignment, concatenation, copies, pickles and `inv` carry it.
-    __slots__ = ("__weakref__",)
+    #
+    # No __slots__: instances take new attributes, as scipy's do (third-party code
+    # such as weldx tags rotations with `setattr`). Copies and pickles keep them (scipy's
+    # drop them); results of operations start without.
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
+        if isinstance(quat, Quaternion):  # its own order, w, x, y, z (see from_quat)
+            quat, scalar_first = quat._q, True
         q = as_real(quat, "quat")
         last_dim(q, 4, "quat", "quaternions")
         if normalize:
@@ -238,6 +268,10 @@ class Rotation(_rk._RotationBase):
         scalar-last ``x, y, z, w`` by default, ``w, x, y, z`` with ``scalar_first=True``.
         The quaternions need not be unit: each is divided by its norm. ``q`` and ``-q``
         are the same rotation; the sign given is kept (see :meth:`as_quat`).
+
+        ``quat`` may also be a :class:`rotkit.Quaternion` (one or a batch), read as
+        ``w + xi + yj + zk``: it states its own order, so ``scalar_first`` does not
+        apply to it and is ignored.
 
         Parameters
         ----------
@@ -315,6 +349,8 @@ class Rotation(_rk._RotationBase):
         r = _from_quat1(quat, scalar_first, Rotation)
         if r is not None:
             return r
+        if isinstance(quat, Quaternion):
+            return Rotation.from_quat(quat._q, scalar_first=True)
         q = as_real(quat, "quat")
         nd = q.ndim
         if nd == 0 or q.shape[-1] != 4:
@@ -749,7 +785,8 @@ class Rotation(_rk._RotationBase):
         return _wrap(q)
 
     @staticmethod
-    def random(num: int | None = None, rng=None, *, shape=None, random_state=None) -> "Rotation":
+    @_scipy_signature("num", ("shape",))
+    def random(_num=None, _rng=_NOT_GIVEN, /, *, num=None, rng=_NOT_GIVEN, shape=None, random_state=_NOT_GIVEN) -> "Rotation":
         """Random rotations, uniformly distributed on SO(3).
 
         The rotations follow the Haar (uniform) measure: a normalized 4-D Gaussian
@@ -761,13 +798,17 @@ class Rotation(_rk._RotationBase):
         num : int, optional
             The number of rotations, a batch of shape ``(num,)``. Default None: a
             single rotation.
-        rng : int, numpy.random.Generator or numpy.random.RandomState, optional
-            The source of randomness: a generator, or a seed for
-            ``numpy.random.default_rng``. Default None: fresh entropy from the OS.
+        rng : optional
+            By keyword, anything ``numpy.random.default_rng`` takes (an int seeds a new
+            ``Generator``; None draws fresh entropy). By position, the legacy meaning of
+            `random_state`, as in scipy.
         shape : int or tuple of ints, optional
             The batch shape instead of `num` (not both).
-        random_state : optional
-            The old name of `rng` (scipy < 1.15), used when `rng` is None.
+        random_state : int, numpy.random.RandomState or Generator, optional
+            scipy's older name: an int seeds a new ``RandomState``; None is NumPy's
+            global ``RandomState``. With neither `rng` nor `random_state` the draws
+            come from that global state, so ``np.random.seed`` makes them repeatable,
+            as in scipy (``rotkit._rng``). The draws are scipy 1.17's, bit for bit.
 
         Returns
         -------
@@ -801,12 +842,11 @@ class Rotation(_rk._RotationBase):
         >>> bool(abs(np.degrees(r.magnitude().mean()) - 126.5) < 3)
         True
         """
-        if rng is None:
-            rng = random_state
-        shp = _batch_shape(num, shape)
-        g = rng if isinstance(rng, (np.random.Generator, np.random.RandomState)) else np.random.default_rng(rng)
-        q = g.normal(size=shp + (4,))
-        return Rotation.from_quat(q)
+        if num is not None and _num is not None:
+            raise TypeError("random() got multiple values for argument 'num'")
+        g = _rng_generator("random", _rng, rng, random_state)
+        shp = _batch_shape(_num if num is None else num, shape)
+        return Rotation.from_quat(g.normal(size=shp + (4,)))
 
     @staticmethod
     def concatenate(rotations) -> "Rotation":
@@ -819,7 +859,7 @@ class Rotation(_rk._RotationBase):
         ----------
         rotations : Rotation or sequence of Rotation
             The rotations to join. A single ``Rotation`` gives a copy of it (a single
-            one as a batch of one).
+            one stays single, as in scipy). scipy rotations are converted.
 
         Returns
         -------
@@ -849,12 +889,15 @@ class Rotation(_rk._RotationBase):
         array([[0., 0., 2.],
                [0., 0., 3.]])
         """
-        if isinstance(rotations, Rotation):
+        if not isinstance(rotations, Rotation):
+            rotations = _from_scipy(rotations) or rotations
+        if isinstance(rotations, Rotation):  # a copy, single or not, as scipy
             o = rotations._quat_out
-            return _wrap(np.atleast_2d(rotations._quat).copy(), None if o is None else np.atleast_2d(o).copy())
-        rots = list(rotations)
-        if not all(isinstance(r, Rotation) for r in rots):
-            raise TypeError("input must contain Rotation objects only")
+            return _wrap(rotations._quat.copy(), None if o is None else o.copy())
+        try:  # scipy rotations among them are converted
+            rots = [_rotation_arg(r) for r in rotations]
+        except TypeError:
+            raise TypeError("input must contain Rotation objects only") from None
         if not rots:
             return _wrap(np.zeros((0, 4)))
         outs = _outs(rots)
@@ -1492,11 +1535,13 @@ class Rotation(_rk._RotationBase):
         >>> (a * b).shape
         (5, 6)
         """
-        r = _mul1(self, other)  # one rotation each, the common case in control loops
+        r = _mul1(self, other, Rotation)  # one rotation each, the common case in control loops
         if r is not None:
             return r
         if not isinstance(other, Rotation):
-            return NotImplemented
+            other = _from_scipy(other)  # rotkit * scipy is a rotkit Rotation
+            if other is None:
+                return NotImplemented
         a, b = self._quat, other._quat
         if a.dtype != b.dtype:
             a, b = a.astype(np.float64), b.astype(np.float64)
@@ -1505,6 +1550,40 @@ class Rotation(_rk._RotationBase):
             _broadcast(sa, sb, "Cannot broadcast {} rotations in first to {} rotations in second object.")
         fa, fb, shape = broadcast_pair(a, b, 4, 4, ("self", "other"))
         return _wrap(_rk.so3_compose(fa, fb).reshape(shape + (4,)))
+
+    def __rmul__(self, other) -> "Rotation":
+        """Composition with a scipy rotation on the left, ``scipy_rotation * self``.
+
+        scipy's ``__mul__`` returns ``NotImplemented`` for a rotation it does not know,
+        so Python calls this; the result is a rotkit Rotation.
+
+        Parameters
+        ----------
+        other : scipy.spatial.transform.Rotation
+            The rotation applied second.
+
+        Returns
+        -------
+        composition : Rotation
+            ``other * self``: first ``self``, then ``other``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import rotkit as rk
+        >>> from scipy.spatial.transform import Rotation as ScipyRotation
+        >>> a = ScipyRotation.from_euler("z", 90, degrees=True)
+        >>> b = rk.Rotation.from_euler("x", 90, degrees=True)
+        >>> r = a * b
+        >>> type(r) is rk.Rotation
+        True
+        >>> bool(np.allclose(r.as_matrix(), (a * b.to_scipy()).as_matrix()))
+        True
+        """
+        o = _from_scipy(other)
+        if o is None:
+            return NotImplemented
+        return o * self
 
     def inv(self) -> "Rotation":
         """The inverse rotations.
@@ -1537,7 +1616,7 @@ class Rotation(_rk._RotationBase):
         >>> bool(np.allclose(r.inv().as_matrix(), r.as_matrix().T))
         True
         """
-        r = _inv1(self)
+        r = _inv1(self, Rotation)
         if r is not None:
             return r
         q, o = self._quat, self._quat_out
@@ -1617,7 +1696,8 @@ class Rotation(_rk._RotationBase):
         if tn == -1 and q.dtype == self._quat.dtype:
             return self.inv()
         if tn == 1 and q.dtype == self._quat.dtype:
-            return self.__copy__()
+            o = self._quat_out
+            return _wrap(q.copy(), None if o is None else o.copy())
         if tn == -1:
             return _wrap(_rk.so3_inverse(q).reshape(q.shape))
         if tn == 1:
@@ -1705,8 +1785,7 @@ class Rotation(_rk._RotationBase):
         >>> bool(p.angle_to(q) < 1e-12)
         True
         """
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        other = _rotation_arg(other)
         a, b = self._quat, other._quat
         dt = common_dtype(a, b)
         fa, fb, shape = broadcast_pair(a.astype(dt, copy=False), b.astype(dt, copy=False), 4, 4, ("self", "other"))
@@ -1753,8 +1832,7 @@ class Rotation(_rk._RotationBase):
         >>> p.approx_equal(q, atol=0.2, degrees=True)
         array([ True,  True,  True])
         """
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
+        other = _rotation_arg(other)
         if atol is None:
             if degrees:
                 warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 radians.", stacklevel=2)
@@ -1764,7 +1842,7 @@ class Rotation(_rk._RotationBase):
         sa, sb = self._quat.shape[:-1], other._quat.shape[:-1]
         _broadcast(sa, sb, "Expected broadcastable shapes in both rotations, got {} rotations in first "
                    "and {} rotations in second object.")
-        return (other * self.inv()).magnitude() < atol
+        return np.atleast_1d((other * self.inv()).magnitude() < atol)
 
     def slerp(self, other: "Rotation", t) -> "Rotation":
         """Spherical linear interpolation towards `other`.
@@ -1820,9 +1898,8 @@ class Rotation(_rk._RotationBase):
         >>> a.slerp(c, 0.5).as_euler("zyx", degrees=True).round(6)
         array([-45.,   0.,   0.])
         """
-        if not isinstance(other, Rotation):
-            raise TypeError(f"other must be a Rotation, got {type(other).__name__}")
-        r = _slerp1(self, other, t)  # one rotation each and a finite Python float
+        other = _rotation_arg(other)
+        r = _slerp1(self, other, t, Rotation)  # one rotation each and a finite Python float
         if r is not None:
             return r
         a, b = self._quat, other._quat
@@ -1846,6 +1923,10 @@ class Rotation(_rk._RotationBase):
         unit eigenvector of the largest eigenvalue of ``Σ wᵢ qᵢ qᵢᵀ`` over the
         quaternions (Markley et al. 2007), so the signs of the ``qᵢ`` do not matter.
         For rotations close together it is close to the geodesic (Karcher) mean.
+
+        Where the mean is not unique (e.g. two rotations π apart, equally weighted)
+        one of the equally good means is returned, as scipy does, with a
+        ``RuntimeWarning`` saying so.
 
         Parameters
         ----------
@@ -2224,6 +2305,11 @@ class Rotation(_rk._RotationBase):
             yield self[i]
 
     def __getstate__(self):
+        # (quat, single[, quat_out[, attributes]]): the first two are scipy's state, and
+        # older rotkit pickles have two or three items.
+        d = self.__dict__
+        if d:
+            return (self._quat, self._quat.ndim == 1, self._quat_out, dict(d))
         if self._quat_out is None:
             return (self._quat, self._quat.ndim == 1)
         return (self._quat, self._quat.ndim == 1, self._quat_out)
@@ -2233,13 +2319,26 @@ class Rotation(_rk._RotationBase):
         self._quat = np.array(quat, copy=True)
         if len(state) > 2 and state[2] is not None:
             self._quat_out = np.array(state[2], copy=True)
+        if len(state) > 3:
+            self.__dict__.update(state[3])
 
     def __copy__(self):
+        """A copy of the same class, with copies of the arrays and the same attributes."""
         o = self._quat_out
-        return _wrap(self._quat.copy(), None if o is None else o.copy())
+        r = _new(type(self))
+        r._quat = self._quat.copy()
+        if o is not None:
+            r._quat_out = o.copy()
+        if self.__dict__:
+            r.__dict__.update(self.__dict__)
+        return r
 
     def __deepcopy__(self, memo):
-        return self.__copy__()
+        r = self.__copy__()
+        memo[id(self)] = r
+        if r.__dict__:
+            r.__dict__.update(_copy.deepcopy(self.__dict__, memo))
+        return r
 
     def __repr__(self) -> str:
         m = f"{self.as_matrix()!r}".splitlines()

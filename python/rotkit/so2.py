@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
+from ._rng import NOT_GIVEN, generator, scipy_signature
 from ._arrays import angles_in, angles_out, as_real, bad_index, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
 from .exceptions import NonFiniteError, OutOfRangeError, ShapeError
 
@@ -159,7 +160,9 @@ class Rotation2D:
            [-1.,  0.]])
     """
 
-    __slots__ = ("_z",)
+    # `_z` in a slot for speed; `__dict__` so that instances take new attributes, as
+    # Rotation's do (copies and pickles keep them).
+    __slots__ = ("_z", "__dict__", "__weakref__")
     _z: np.ndarray  # the unit complex numbers as (..., 2) rows [re, im]
 
     def __init__(self, *args, **kwargs):
@@ -329,7 +332,8 @@ class Rotation2D:
         return _wrap(z)
 
     @classmethod
-    def random(cls, n: int | None = None, rng=None) -> "Rotation2D":
+    @scipy_signature("n", for_classmethod=True)
+    def random(cls, _n=None, _rng=NOT_GIVEN, /, *, n=None, rng=NOT_GIVEN, random_state=NOT_GIVEN) -> "Rotation2D":
         """Random rotations, with angles uniform on ``[−π, π)``.
 
         Parameters
@@ -337,9 +341,14 @@ class Rotation2D:
         n : int, optional
             The number of rotations, a batch of shape ``(n,)``. Default None: a
             single rotation.
-        rng : int or numpy.random.Generator, optional
-            The generator, or a seed for ``numpy.random.default_rng``. Default None:
-            fresh entropy from the OS.
+        rng : optional
+            By keyword, anything ``numpy.random.default_rng`` takes; by position, the
+            legacy meaning of `random_state`. As :meth:`rotkit.Rotation.random`
+            (scipy's rules).
+        random_state : int, numpy.random.RandomState or Generator, optional
+            An int seeds a ``RandomState``. With neither `rng` nor `random_state`
+            the draws come from NumPy's global state (``np.random.seed`` makes them
+            repeatable).
 
         Returns
         -------
@@ -361,7 +370,10 @@ class Rotation2D:
         >>> bool(np.all(np.abs(r.as_angle()) <= np.pi))
         True
         """
-        g = np.random.default_rng(rng)
+        if n is not None and _n is not None:
+            raise TypeError("random() got multiple values for argument 'n'")
+        g = generator("random", _rng, rng, random_state)
+        n = _n if n is None else n
         t = g.uniform(-np.pi, np.pi, size=None if n is None else _count(n, "n"))
         return cls.from_angle(t)
 
@@ -791,7 +803,7 @@ class Rotation2D:
             yield self[i]
 
     def __reduce__(self):
-        return (_wrap, (self._z,))
+        return (_wrap, (self._z,), self.__dict__ or None)
 
     def __repr__(self) -> str:
         return f"Rotation2D.from_angle({np.array2string(np.asarray(self.as_angle()), separator=', ')})"

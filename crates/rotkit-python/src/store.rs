@@ -260,16 +260,16 @@ fn quaternion_row(obj: &Bound<'_, PyAny>) -> Option<Row> {
     obj.cast::<QuaternionBase>().ok()?.try_borrow().ok()?.held.row(obj.py())
 }
 
-/// A new instance of `like`'s class holding `row` inline.
-fn rotation_like<'py>(like: &Bound<'py, PyAny>, row: Row) -> PyResult<Bound<'py, PyAny>> {
-    let obj = blank(&like.get_type())?;
+/// A new instance of `cls` holding `row` inline.
+fn rotation_like<'py>(cls: &Bound<'py, PyType>, row: Row) -> PyResult<Bound<'py, PyAny>> {
+    let obj = blank(cls)?;
     obj.cast::<RotationBase>()?.borrow_mut().held = Held::Row(row, None);
     Ok(obj)
 }
 
 /// [`rotation_like`] for quaternions.
-fn quaternion_like<'py>(like: &Bound<'py, PyAny>, row: Row) -> PyResult<Bound<'py, PyAny>> {
-    let obj = blank(&like.get_type())?;
+fn quaternion_like<'py>(cls: &Bound<'py, PyType>, row: Row) -> PyResult<Bound<'py, PyAny>> {
+    let obj = blank(cls)?;
     obj.cast::<QuaternionBase>()?.borrow_mut().held = Held::Row(row, None);
     Ok(obj)
 }
@@ -350,18 +350,19 @@ macro_rules! on_pair {
 use rotkit::batch::quat::{conj_wxyz, mul_wxyz};
 use rotkit::batch::so3;
 
-/// `a * b` for one rotation each: the composition, inline; else None.
+/// `a * b` for one rotation each: the composition, a new `cls` (the class results
+/// take: `Rotation`, also for subclasses, as scipy), inline; else None.
 #[pyfunction]
-fn rotation_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn rotation_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some((x, _)), Some((y, _))) = (rotation_row(a), rotation_row(b)) else { return Ok(None) };
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(so3::compose::<T>, x, y))).map(|r| rotation_like(a, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(so3::compose::<T>, x, y))).map(|r| rotation_like(cls, r)).transpose()
 }
 
-/// `a.inv()` for one rotation without a `_quat_out`; else None.
+/// `a.inv()` for one rotation without a `_quat_out`, a new `cls`; else None.
 #[pyfunction]
-fn rotation_inv1<'py>(a: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn rotation_inv1<'py>(a: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     match rotation_row(a) {
-        Some((r, false)) => rotation_like(a, on_row!(r, |q: [T]| Row::from(one(so3::inverse::<T>, q)))).map(Some),
+        Some((r, false)) => rotation_like(cls, on_row!(r, |q: [T]| Row::from(one(so3::inverse::<T>, q)))).map(Some),
         _ => Ok(None),
     }
 }
@@ -410,27 +411,32 @@ fn rotation_apply1<'py>(a: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>, inverse: b
 
 /// `a.slerp(b, t)` for one rotation each of the same dtype and a finite Python float; else None.
 #[pyfunction]
-fn rotation_slerp1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, t: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn rotation_slerp1<'py>(
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+    cls: &Bound<'py, PyType>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some((x, _)), Some((y, _)), Ok(t)) = (rotation_row(a), rotation_row(b), t.cast_exact::<PyFloat>()) else { return Ok(None) };
     let t = t.value();
     if !t.is_finite() {
         return Ok(None);
     }
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(|x, y, o| so3::slerp(x, y, &[t as T], o), x, y))).map(|r| rotation_like(a, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(|x, y, o| so3::slerp(x, y, &[t as T], o), x, y))).map(|r| rotation_like(cls, r)).transpose()
 }
 
 /// `p * q` for one quaternion each: the Hamilton product, inline; else None.
 #[pyfunction]
-fn quaternion_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn quaternion_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some(x), Some(y)) = (quaternion_row(a), quaternion_row(b)) else { return Ok(None) };
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(mul_wxyz::<T>, x, y))).map(|r| quaternion_like(a, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(mul_wxyz::<T>, x, y))).map(|r| quaternion_like(cls, r)).transpose()
 }
 
 /// `q.conj()` for one quaternion, inline; else None.
 #[pyfunction]
-fn quaternion_conj1<'py>(a: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn quaternion_conj1<'py>(a: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     match quaternion_row(a) {
-        Some(r) => quaternion_like(a, on_row!(r, |q: [T]| Row::from(one(conj_wxyz::<T>, q)))).map(Some),
+        Some(r) => quaternion_like(cls, on_row!(r, |q: [T]| Row::from(one(conj_wxyz::<T>, q)))).map(Some),
         None => Ok(None),
     }
 }
