@@ -31,7 +31,10 @@ test: build lint
 	$(PY) -m pytest
 	ROTKIT_SIMD=portable $(PY) -m pytest -q -p no:cacheprovider
 
-lint:
+lint: build
+	$(VENV)/bin/ruff check python tests
+	$(VENV)/bin/mypy
+	$(PY) -m mypy.stubtest rotkit --allowlist stubtest-allowlist.txt
 	cargo fmt --all -- --check
 	cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 	cargo clippy --workspace --all-targets -- -D warnings -W clippy::undocumented_unsafe_blocks

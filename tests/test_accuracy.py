@@ -83,7 +83,6 @@ def test_accuracy_euler_round_trip_just_off_the_lock(seq):
     angle used to be 8 eps wide and the round trip lost up to 9 eps (fuzz_like found it)."""
     import mpmath as mp
     import numpy as np
-
     import rotkit as rk
 
     proper = seq[0].lower() == seq[2].lower()
@@ -109,7 +108,6 @@ def test_accuracy_compose_float64_compensated(name):
     set (compensated 0.53, 0.58, 0.44; the plain product 0.97, 0.69, 0.81), on the AVX2
     batch kernel, and the broadcast and single products against it bit for bit."""
     import numpy as np
-
     import rotkit as rk
 
     n, eps = 400, accuracy.EPS["f64"]

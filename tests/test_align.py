@@ -9,12 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rotkit as rk
+from _oracle import quat_dist
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
-
-import rotkit as rk
-from _oracle import quat_dist
 
 TOL = 1e-10
 oracle = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -12,7 +12,6 @@ import sys
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 from rotkit import _rotkit as _rk
 
@@ -68,9 +67,10 @@ def test_every_kernel_has_the_same_bits_on_every_backend(dtype):
 
 def test_the_environment_chooses_the_backend():
     code = "import rotkit; print(rotkit.simd_backend())"
-    run = lambda value: subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, "ROTKIT_SIMD": value}, check=True
-    )
+    def run(value):
+        return subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, "ROTKIT_SIMD": value}, check=True
+        )
     assert run("portable").stdout.strip() == "portable"
     auto = run("auto")
     assert auto.stdout.strip() in ("avx2+fma", "neon", "portable")

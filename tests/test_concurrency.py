@@ -12,7 +12,6 @@ import threading
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 from rotkit import _rotkit
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 R, Q, R2 = rk.Rotation, rk.Quaternion, rk.Rotation2D
@@ -419,7 +418,7 @@ def _call_text(fn, inputs):
 
 def _doc_rows():
     rows = []
-    for cid, entry, klass, fn, inputs, expected, match in CASES:
+    for _cid, entry, klass, fn, inputs, expected, _match in CASES:
         if isinstance(expected, Valid):
             exp, msg = "valid", expected.what
         else:

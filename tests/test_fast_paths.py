@@ -12,10 +12,9 @@ per element however they are split, so one and two threads must agree bit for bi
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation as S
-
 import rotkit as rk
 from rotkit import _rotkit as _rk
+from scipy.spatial.transform import Rotation as S
 
 PAR_MIN = _rk.PAR_MIN
 # Both sides of PAR_MIN, and one batch big enough that even a 1 ns/element kernel splits.
@@ -504,7 +503,7 @@ def test_single_results_held_inline_read_as_arrays(dt):
     np.testing.assert_array_equal((sa * b).as_quat(), want)
     # An instance with nothing stored reads as an unset attribute.
     with pytest.raises(AttributeError):
-        rk.Rotation.__new__(rk.Rotation)._quat
+        _ = rk.Rotation.__new__(rk.Rotation)._quat
 
 
 @pytest.mark.parametrize("dt", [np.float64, np.float32])

@@ -16,7 +16,6 @@ import pickle
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 LD = np.longdouble

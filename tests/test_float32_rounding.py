@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 from rotkit import _rotkit as _rk
 

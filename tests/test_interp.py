@@ -10,14 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rotkit as rk
+from _oracle import quat_dist
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SRotationSpline
 from scipy.spatial.transform import Slerp as SSlerp
-
-import rotkit as rk
-from _oracle import quat_dist
 
 TOL = 1e-10
 oracle = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

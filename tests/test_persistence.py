@@ -9,7 +9,6 @@ import pickle
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 DTYPES = [np.float64, np.float32]

@@ -8,10 +8,10 @@ import pytest
 matplotlib = pytest.importorskip("matplotlib")  # the optional extra rotkit[plot]
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from scipy.spatial.transform import Rotation as SR, Slerp  # noqa: E402
-
 import rotkit as rk  # noqa: E402
 from rotkit import plot  # noqa: E402
+from scipy.spatial.transform import Rotation as SR  # noqa: E402
+from scipy.spatial.transform import Slerp  # noqa: E402
 
 
 @pytest.fixture(autouse=True)

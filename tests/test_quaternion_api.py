@@ -6,7 +6,6 @@ import pickle
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 Q = rk.Quaternion

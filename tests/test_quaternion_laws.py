@@ -3,10 +3,9 @@
 import math
 
 import numpy as np
+import rotkit as rk
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import rotkit as rk
 
 Q = rk.Quaternion
 EPS = np.finfo(np.float64).eps

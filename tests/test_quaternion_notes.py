@@ -4,7 +4,6 @@ import math
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 Q = rk.Quaternion

@@ -9,7 +9,6 @@ import math
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 Q = rk.Quaternion

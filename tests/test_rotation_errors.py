@@ -4,7 +4,6 @@ of the first bad element of a batch, none for a single input); no input is ever 
 
 import numpy as np
 import pytest
-
 import rotkit as rk
 
 R = rk.Rotation

@@ -5,10 +5,9 @@ import math
 
 import numpy as np
 import pytest
+import rotkit as rk
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import rotkit as rk
 
 Q = rk.Quaternion
 R = rk.Rotation

@@ -14,11 +14,10 @@ import itertools
 
 import numpy as np
 import pytest
+import rotkit as rk
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
-
-import rotkit as rk
 
 TOL = 1e-12
 settings.register_profile("oracle", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -308,8 +307,8 @@ ROUND_TRIPS = {
     "mrp": (lambda r: r.as_mrp(), rk.Rotation.from_mrp),
     **{
         f"euler_{s}": (
-            (lambda s: lambda r: r.as_euler(s, suppress_warnings=True))(s),
-            (lambda s: lambda a: rk.Rotation.from_euler(s, a))(s),
+            (lambda s: lambda r: r.as_euler(s, suppress_warnings=True))(s),  # noqa: B023 (bound by the call)
+            (lambda s: lambda a: rk.Rotation.from_euler(s, a))(s),  # noqa: B023
         )
         for s in SEQS
     },

@@ -10,10 +10,9 @@ first non-finite vector's error, on both sides of the threads' threshold.
 import mpmath
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation as S
-
 import rotkit as rk
 from rotkit import _rotkit as _rk
+from scipy.spatial.transform import Rotation as S
 
 mpmath.mp.dps = 40
 N = 1500

@@ -11,9 +11,8 @@ import weakref
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation as SR
-
 import rotkit as rk
+from scipy.spatial.transform import Rotation as SR
 
 R = rk.Rotation
 
@@ -310,7 +309,7 @@ def test_from_quat_of_a_zero_quaternion_is_an_error():
 def test_instances_take_new_attributes_which_copies_and_pickles_keep(make):
     x = make()
     x.wx_rot = {"frame": "base"}  # what weldx does with setattr
-    setattr(x, "other", 3)
+    x.other = 3
     assert x.wx_rot == {"frame": "base"} and x.other == 3
     for y in (copy.copy(x), copy.deepcopy(x), pickle.loads(pickle.dumps(x))):
         assert type(y) is type(x)

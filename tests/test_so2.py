@@ -5,10 +5,9 @@ import pickle
 
 import numpy as np
 import pytest
+import rotkit as rk
 from hypothesis import assume, given
 from hypothesis import strategies as st
-
-import rotkit as rk
 
 R2 = rk.Rotation2D
 EPS = np.finfo(np.float64).eps

@@ -7,11 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rotkit as rk
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
-
-import rotkit as rk
 
 oracle = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 angles = st.floats(-np.pi, np.pi, allow_nan=False)

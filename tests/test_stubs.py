@@ -17,10 +17,16 @@ def stub_functions():
     return funcs, names
 
 
-def test_every_compiled_function_has_a_stub_and_back():
+def stub_classes():
+    return {n.name for n in ast.parse(STUB.read_text()).body if isinstance(n, ast.ClassDef)}
+
+
+def test_every_compiled_function_and_class_has_a_stub_and_back():
     funcs, constants = stub_functions()
-    compiled = {n for n in dir(ext) if not n.startswith("_") and callable(getattr(ext, n))}
+    public = [n for n in dir(ext) if not n.startswith("__")]
+    compiled = {n for n in public if callable(getattr(ext, n)) and not isinstance(getattr(ext, n), type)}
     assert compiled == set(funcs), (compiled ^ set(funcs))
+    assert {n for n in public if isinstance(getattr(ext, n), type)} == stub_classes()
     assert {n for n in dir(ext) if n.isupper()} == constants
 
 

@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 import pytest
-
 import rotkit as rk
 from rotkit import _tour
 

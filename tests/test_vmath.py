@@ -10,7 +10,6 @@ import math
 import mpmath
 import numpy as np
 import pytest
-
 from rotkit import _rotkit as _rk
 
 mpmath.mp.dps = 40

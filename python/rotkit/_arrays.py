@@ -7,6 +7,8 @@ dtype rule: float32 stays float32; every other real dtype becomes float64.
 
 from __future__ import annotations
 
+from typing import NoReturn
+
 import numpy as np
 
 from .exceptions import NonFiniteError, ShapeError
@@ -40,7 +42,7 @@ def as_real(x, name: str, dtype=None) -> np.ndarray:
     _bad_dtype(name, dt)
 
 
-def _bad_dtype(name, dt):
+def _bad_dtype(name, dt) -> NoReturn:
     kind = {"c": "complex", "b": "boolean", "O": "object", "U": "string", "S": "bytes"}.get(dt.kind, str(dt))
     raise TypeError(f"{name} must be real numbers (float or int), got {kind} data (dtype {dt})")
 

@@ -71,6 +71,8 @@ def _algebraic(text: str, units: str, what: str) -> List[float]:
     pos, first = 0, True
     while pos < len(s):
         m = _TERM.match(s, pos)
+        if m is None:  # (the pattern can match the empty string, so it never is)
+            raise ParseError(f"expected {what}, could not read {s[pos:]!r} in {text!r}")
         sign, num, unit = m.group(1), m.group(2), m.group(3) or ""
         bad_tail = m.end() < len(s) and s[m.end()] not in "+-"
         if m.end() == pos or bad_tail or (num is None and not unit) or (not first and sign is None):

@@ -23,6 +23,9 @@ between.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any, Literal
+
 import numpy as np
 
 __all__ = ["algebraic", "batch"]
@@ -34,17 +37,21 @@ def _digits(text: str) -> int:
     return len(mant.split(".")[1]) if "." in mant else 0
 
 
-def _text(a, scientific: bool, precision, unique: bool, trim: str) -> str:
+_Trim = Literal["k", ".", "0", "-"]
+
+
+def _text(a, scientific: bool, precision, unique: bool, trim: _Trim) -> str:
     """A non-negative finite magnitude ``a`` as NumPy's float formatters write it."""
     if scientific:
         return np.format_float_scientific(a, precision=precision, unique=unique, trim=trim)
     return np.format_float_positional(a, precision=precision, unique=unique, fractional=True, trim=trim)
 
 
-def _parts(row: np.ndarray, opts: dict) -> list[tuple[bool, str]]:
+def _parts(row: np.ndarray, opts: Mapping[str, Any]) -> list[tuple[bool, str]]:
     """(shows a minus sign, text of the magnitude) for each component of ``row``."""
     p, mode, suppress = opts["precision"], opts["floatmode"], opts["suppress"]
-    unique, precision, trim = {"unique": (True, None, "-"), "fixed": (False, p, "k")}.get(mode, (True, p, "-"))
+    styles: dict[str, tuple[bool, int | None, _Trim]] = {"unique": (True, None, "-"), "fixed": (False, p, "k")}
+    unique, precision, trim = styles.get(mode, (True, p, "-"))
     texts, sci = [], []
     for v in row:
         a = abs(v)
@@ -68,10 +75,10 @@ def _parts(row: np.ndarray, opts: dict) -> list[tuple[bool, str]]:
     ]
 
 
-def algebraic(row: np.ndarray, opts: dict | None = None) -> str:
+def algebraic(row: np.ndarray, opts: Mapping[str, Any] | None = None) -> str:
     """The algebraic form of one quaternion ``row = (w, x, y, z)``."""
-    opts = np.get_printoptions() if opts is None else opts
-    (wn, wt), *rest = _parts(row, opts)
+    o: Mapping[str, Any] = np.get_printoptions() if opts is None else opts
+    (wn, wt), *rest = _parts(row, o)
     s = ("-" if wn else "") + wt
     for (neg, text), unit in zip(rest, "ijk"):
         s += (" - " if neg else " + ") + text + unit
@@ -91,7 +98,7 @@ def _indices(n: int, summarize: bool, edge: int) -> list:
     return list(range(n))
 
 
-def _block(arr: np.ndarray, depth: int, summarize: bool, opts: dict, tail: int = 0) -> str:
+def _block(arr: np.ndarray, depth: int, summarize: bool, opts: Mapping[str, Any], tail: int = 0) -> str:
     """``arr`` in brackets, its first line starting after ``depth`` characters (the
     brackets and spaces before it) and its last followed by ``tail`` more (commas and
     closing brackets), which count towards ``linewidth``."""

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy as _copy
 import numbers
+from typing import ClassVar
 
 import numpy as np
 
@@ -125,6 +126,11 @@ class Quaternion(_rk._QuaternionBase):
     # `_q` (w, x, y, z) is an attribute of the compiled base class, as Rotation's `_quat`.
     # No __slots__: instances take new attributes (as Rotation's, see there), which
     # copies and pickles keep.
+    # The units 1, i, j, k (set below the class).
+    one: ClassVar[Quaternion]
+    i: ClassVar[Quaternion]
+    j: ClassVar[Quaternion]
+    k: ClassVar[Quaternion]
     __array_priority__ = 100  # make ndarray * Quaternion defer to __rmul__
 
     def __init__(self, w, x=0.0, y=0.0, z=0.0):
@@ -267,7 +273,7 @@ class Quaternion(_rk._QuaternionBase):
     # One quaternion's components are Python floats (as ``complex.real`` is); a batch's
     # are arrays of the batch shape (views of the stored components).
     @property
-    def w(self) -> np.ndarray:
+    def w(self) -> float | np.ndarray:
         """The scalar component ``w`` (the real part), shape ``shape``.
 
         Examples
@@ -283,7 +289,7 @@ class Quaternion(_rk._QuaternionBase):
         return float(q[0]) if q.ndim == 1 else q[..., 0]
 
     @property
-    def x(self) -> np.ndarray:
+    def x(self) -> float | np.ndarray:
         """The ``i`` component ``x``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
@@ -299,7 +305,7 @@ class Quaternion(_rk._QuaternionBase):
         return float(q[1]) if q.ndim == 1 else q[..., 1]
 
     @property
-    def y(self) -> np.ndarray:
+    def y(self) -> float | np.ndarray:
         """The ``j`` component ``y``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
@@ -315,7 +321,7 @@ class Quaternion(_rk._QuaternionBase):
         return float(q[2]) if q.ndim == 1 else q[..., 2]
 
     @property
-    def z(self) -> np.ndarray:
+    def z(self) -> float | np.ndarray:
         """The ``k`` component ``z``: a float for one quaternion, an array of shape ``shape`` for a batch.
 
         Examples
@@ -331,7 +337,7 @@ class Quaternion(_rk._QuaternionBase):
         return float(q[3]) if q.ndim == 1 else q[..., 3]
 
     @property
-    def scalar(self) -> np.ndarray:
+    def scalar(self) -> float | np.ndarray:
         """The scalar (real) part ``w``, as :attr:`w`: a float for one quaternion, an array for a batch.
 
         Examples
@@ -724,7 +730,7 @@ class Quaternion(_rk._QuaternionBase):
             return r
         return not r if isinstance(r, bool) else ~r
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # (mutable and compared elementwise: unhashable, as ndarray)
 
     def __pow__(self, t, modulus=None):
         """A real power ``q ** t = exp(t log q)``.
@@ -1301,7 +1307,8 @@ class Quaternion(_rk._QuaternionBase):
         """
         if self._q.ndim != 1:
             return "[" + ", ".join(q.format(precision) for q in self) + "]"
-        return _rk.quat_format(*map(float, self._q), precision)
+        w, x, y, z = (float(c) for c in self._q)
+        return _rk.quat_format(w, x, y, z, precision)
 
     def __repr__(self) -> str:
         if self._q.ndim == 1:
