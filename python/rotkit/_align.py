@@ -5,6 +5,11 @@ Input checking and reshaping only; the chordal mean (top eigenvector of
 ``Σ w q qᵀ``), the reduction and Wahba's problem are solved in the Rust core
 (``rotkit::so3::{mean, align}``, ``rotkit::so2::stats``). Error messages follow
 scipy's where scipy has the same check.
+
+Arrays in, arrays out: the functions take the stored quaternions (``x, y, z, w``
+rows) or unit complex numbers and return the same, and the class methods
+(``rotation.py``, ``so2.py``) wrap them. This module imports no class module, so
+they can import it at module level.
 """
 
 from __future__ import annotations
@@ -18,12 +23,6 @@ from ._arrays import as_real, common_dtype, flat
 from .exceptions import NonFiniteError, OutOfRangeError, RotkitError, ShapeError
 
 __all__ = ["align_vectors", "mean", "reduce"]
-
-
-def _rotation_cls():
-    from .rotation import Rotation, _wrap
-
-    return Rotation, _wrap
 
 
 def _norm_axis(axis, nd: int, shape) -> tuple:
@@ -80,8 +79,9 @@ def _group_mean(arr: np.ndarray, k: int, weights, axis, kernel):
     return out.reshape(keep_shape + (k,))
 
 
-def mean(rot, weights=None, axis=None):
-    """The chordal L2 mean of ``rot`` over ``axis`` (default: all rotations).
+def mean(q: np.ndarray, weights=None, axis=None) -> np.ndarray:
+    """The chordal L2 mean of the quaternions ``q`` (``(..., 4)``) over ``axis`` of
+    their batch (default: all of them), as quaternion rows of the kept axes.
 
     The unit eigenvector of the largest eigenvalue of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley et al.
     2007), so the sign of each quaternion does not matter. ``weights`` broadcast to
@@ -93,8 +93,6 @@ def mean(rot, weights=None, axis=None):
     (``rotkit::so3::mean::chordal_mean_flagged``): for rotations about coordinate axes
     the same one as scipy, elsewhere not necessarily.
     """
-    _, wrap = _rotation_cls()
-    q = rot._quat
     not_unique = []
 
     def kernel(x, w, groups):
@@ -111,37 +109,26 @@ def mean(rot, weights=None, axis=None):
             "q q^T is repeated (e.g. two rotations 180 degrees apart with equal weights), so every "
             "rotation in its eigenspace is a mean; returning one of them",
             RuntimeWarning,
-            stacklevel=3,
+            stacklevel=3,  # the caller of Rotation.mean
         )
-    return wrap(out)
+    return out
 
 
-def reduce(rot, left=None, right=None, return_indices: bool = False):
+def reduce(p: np.ndarray, left: np.ndarray | None, right: np.ndarray | None):
     """``l * p * r`` of smallest magnitude over ``l`` in ``left`` and ``r`` in ``right``
-    (scipy's ``Rotation.reduce``); ``None`` stands for the identity. With
-    ``return_indices`` also the indices into ``left`` and ``right`` (``None`` where
-    that group was not given)."""
-    from .rotation import _rotation_arg
-
-    _, wrap = _rotation_cls()
-    # (a scipy Rotation, such as scipy's create_group, is converted)
-    left = None if left is None else _rotation_arg(left, "left")
-    right = None if right is None else _rotation_arg(right, "right")
-    p = rot._quat
+    (scipy's ``Rotation.reduce``), all three quaternion arrays; ``None`` stands for
+    the identity. Returns the reduced quaternions (shape of ``p``) and the indices
+    into ``left`` and ``right`` (``None`` where that group was not given)."""
     if left is None and right is None:
-        res = wrap(p.copy())
-        return (res, None, None) if return_indices else res
-    arrs = [p] + [g._quat for g in (left, right) if g is not None]
-    dt = common_dtype(*arrs)
+        return p.copy(), None, None
+    dt = common_dtype(*[g for g in (p, left, right) if g is not None])
     fp = flat(p.astype(dt, copy=False), 4)
-    fl = None if left is None else flat(left._quat.astype(dt, copy=False), 4)
-    fr = None if right is None else flat(right._quat.astype(dt, copy=False), 4)
+    fl = None if left is None else flat(left.astype(dt, copy=False), 4)
+    fr = None if right is None else flat(right.astype(dt, copy=False), 4)
     out, li, ri = _rk.so3_reduce(fp, fl, fr)
-    res = wrap(out.reshape(p.shape))
-    if not return_indices:
-        return res
     bshape = p.shape[:-1] if p.ndim > 1 else (1,)
-    return res, (None if left is None else li.reshape(bshape)), (None if right is None else ri.reshape(bshape))
+    return (out.reshape(p.shape), (None if left is None else li.reshape(bshape)),
+            (None if right is None else ri.reshape(bshape)))
 
 
 def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
@@ -158,17 +145,17 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
 
     Returns
     -------
-    rotation : Rotation (single)
+    quat : ndarray, shape (4,)
+        The rotation, ``x, y, z, w``.
     rssd : float
         ``sqrt(Σ wᵢ |aᵢ − C bᵢ|²)``, leaving out an infinitely weighted pair.
-    sensitivity : ndarray, shape (3, 3), with ``return_sensitivity``.
+    sensitivity : ndarray, shape (3, 3), or None without ``return_sensitivity``.
 
     Finite weights use Davenport's q-method (the SVD solution, determinant-corrected);
     an infinite weight or a single pair uses the minimal rotation of the primary pair
     followed by the best turn about it. Degenerate data (zero vectors, all vectors
     parallel without an infinite weight) raise ZeroNormError or NotUniqueError.
     """
-    _, wrap = _rotation_cls()
     a0 = as_real(a, "a")
     b0 = as_real(b, "b")
     dt = common_dtype(a0, b0)
@@ -202,28 +189,21 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
             raise (NonFiniteError if np.any(np.isnan(w)) else OutOfRangeError)("`weights` may not contain negative values (or NaN)")
         w = np.ascontiguousarray(w).reshape(-1, 1)
     q, rssd, sens = _rk.so3_align_vectors(flat(a2, 3), flat(b2, 3), w, bool(return_sensitivity))
-    rot = wrap(q.reshape(4))
-    rssd = dt.type(rssd)
-    if return_sensitivity:
-        return rot, rssd, sens
-    return rot, rssd
+    return q.reshape(4), dt.type(rssd), (sens if return_sensitivity else None)
 
 
 # ---------------------------------------------------------------------------- 2D
 
 
-def mean_2d(rot, weights=None):
-    """The weighted circular (chordal L2) mean of all the 2D rotations in ``rot``."""
-    from .so2 import _wrap
-
-    z = rot._z
-    return _wrap(_group_mean(z, 2, weights, None, _rk.so2_mean))
+def mean_2d(z: np.ndarray, weights=None) -> np.ndarray:
+    """The weighted circular (chordal L2) mean of all the unit complex numbers ``z``
+    (``(..., 2)`` rows), as one ``(2,)`` row."""
+    return _group_mean(z, 2, weights, None, _rk.so2_mean)
 
 
 def align_vectors_2d(a, b, weights=None):
-    """The 2D rotation minimizing ``Σ wᵢ |aᵢ − R bᵢ|²`` (closed form) and the rssd."""
-    from .so2 import _wrap
-
+    """The 2D rotation minimizing ``Σ wᵢ |aᵢ − R bᵢ|²`` (closed form), as a ``(2,)``
+    unit complex row, and the rssd."""
     a0, b0 = as_real(a, "a"), as_real(b, "b")
     dt = common_dtype(a0, b0)
     a2 = np.atleast_2d(a0).astype(dt, copy=False)
@@ -242,4 +222,4 @@ def align_vectors_2d(a, b, weights=None):
             raise ShapeError(f"Expected `weights` to have shape ({a2.shape[0]},), got {w.shape}")
         w = np.ascontiguousarray(w).reshape(-1, 1)
     z, rssd = _rk.so2_align_vectors(flat(a2, 2), flat(b2, 2), w)
-    return _wrap(z.reshape(2)), dt.type(rssd)
+    return z.reshape(2), dt.type(rssd)

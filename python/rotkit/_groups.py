@@ -5,6 +5,10 @@ and scipy's agree element by element. The quaternions of the polyhedral groups
 are closed-form constants (Coxeter, *Regular Polytopes*, §3.6: the binary
 polyhedral groups as unit quaternions); the cyclic and dihedral ones are built
 from rotation vectors by the core. Nothing is composed here.
+
+Arrays out: ``group_elements`` says how the elements are given (quaternions or
+rotation vectors) and ``Rotation.create_group`` builds the rotations, so that
+this module needs no class module.
 """
 
 from __future__ import annotations
@@ -14,16 +18,19 @@ import math
 
 import numpy as np
 
+from . import _rotkit as _rk
 from .exceptions import OutOfRangeError, RotkitError
 
-__all__ = ["create_group"]
+__all__ = ["group_elements"]
 
 _AXES = ("x", "y", "z", "X", "Y", "Z")
 
 
-def create_group(cls, group, axis="Z"):
-    """``cls`` built from the elements of the group ``'I'`` (60), ``'O'`` (24),
-    ``'T'`` (12), ``'Dn'`` (2n) or ``'Cn'`` (n); ``axis`` is the main axis of Cn and Dn."""
+def group_elements(group, axis="Z") -> tuple[str, np.ndarray]:
+    """The elements of the group ``'I'`` (60), ``'O'`` (24), ``'T'`` (12), ``'Dn'`` (2n)
+    or ``'Cn'`` (n), ``axis`` the main axis of Cn and Dn: ``("quat", q)`` with ``q``
+    the ``x, y, z, w`` rows (not normalized) or ``("rotvec", v)`` with ``v`` the rows
+    of rotation vectors, in scipy's order."""
     if not isinstance(group, str):
         # A ValueError, not a TypeError, as scipy's (its tests check it).
         raise RotkitError(f"`group` argument must be a string, got {type(group).__name__}")
@@ -39,17 +46,17 @@ def create_group(cls, group, axis="Z"):
         raise OutOfRangeError(f"Group order must be positive, got {order} in {group!r}")
     k = "xyz".index(axis.lower())
     if symbol == "T":
-        return cls.from_quat(_tetrahedral())
+        return "quat", _tetrahedral()
     if symbol == "O":
-        return cls.from_quat(np.concatenate([_tetrahedral(), _octahedral_extra()]))
+        return "quat", np.concatenate([_tetrahedral(), _octahedral_extra()])
     if symbol == "I":
-        return cls.from_quat(np.concatenate([_tetrahedral(), _icosahedral_extra()]))
+        return "quat", np.concatenate([_tetrahedral(), _icosahedral_extra()])
     if symbol == "C":
-        return cls.from_rotvec(_cyclic_rotvecs(order, k))
+        return "rotvec", _cyclic_rotvecs(order, k)
     # Dn lists the turns of Cn by their rotation vectors of angle in [0, π] (as scipy
-    # does, so w >= 0 there), then the flips.
-    turns = cls.from_rotvec(_cyclic_rotvecs(order, k)).as_rotvec()
-    return cls.from_rotvec(np.concatenate([turns, _dihedral_flips(order, k)]))
+    # does, so w >= 0 there; the core's round trip, as Rotation.as_rotvec), then the flips.
+    turns = _rk.so3_to_rotvec(_rk.so3_from_rotvec(_cyclic_rotvecs(order, k)))
+    return "rotvec", np.concatenate([turns, _dihedral_flips(order, k)])
 
 
 def _tetrahedral() -> np.ndarray:

@@ -17,6 +17,8 @@ import math
 import numpy as np
 
 from .exceptions import OutOfRangeError, RotkitError, SequenceError
+from .rotation import Rotation
+from .so2 import Rotation2D
 
 __all__ = ["frames", "path", "complex_plane", "gimbal_lock"]
 
@@ -41,8 +43,6 @@ def _axes(ax, projection=None):
 
 
 def _as_rotations(rotations):
-    from .rotation import Rotation
-
     if not isinstance(rotations, Rotation):
         raise TypeError(f"rotations must be a rotkit.Rotation, got {type(rotations).__name__}")
     return Rotation.concatenate([rotations]) if rotations.single else rotations
@@ -122,8 +122,6 @@ def path(r0, r1, n: int = 9, ax=None, axis: str = "x", trace_points: int = 100, 
     -------
     The Axes.
     """
-    from .rotation import Rotation
-
     for name, r in (("r0", r0), ("r1", r1)):
         if not isinstance(r, Rotation) or not r.single:
             raise TypeError(f"{name} must be a single rotkit.Rotation, got {type(r).__name__}")
@@ -173,8 +171,6 @@ def complex_plane(z=3 + 2j, turns: int = 4, theta=None, ax=None, title=None):
     -------
     The Axes.
     """
-    from .so2 import Rotation2D
-
     z = complex(z)
     if int(turns) < 0:
         raise OutOfRangeError(f"turns must be a non-negative integer, got {turns}")
@@ -233,8 +229,6 @@ def gimbal_lock(seq: str = "ZYX", ax=None, n: int = 241, degrees_span: float = 6
     Lines have ``gid`` ``"euler0..2"`` and ``"quat-w|x|y|z"``; the twin Axes is
     ``ax.quat_ax``. Returns the (left) Axes.
     """
-    from .rotation import Rotation
-
     if not isinstance(seq, str) or len(seq) != 3:
         raise SequenceError(f"seq must be three letters of xyz such as 'ZYX', got {seq!r}")
     proper = seq[0].lower() == seq[2].lower()

@@ -1104,38 +1104,10 @@ class Quaternion(_rk._QuaternionBase):
         """
         return self._unary(_rk.quat_right_matrix, 16).reshape(self.shape + (4, 4))
 
-    def to_rotation(self):
-        """The rotation of ``q / |q|``, as a :class:`rotkit.Rotation`.
-
-        The quaternion is normalized first, so any non-zero ``q`` is a rotation, the
-        one ``v ↦ q v q⁻¹``.
-
-        Returns
-        -------
-        rotation : Rotation
-            Rotations of shape ``shape``.
-
-        Raises
-        ------
-        ValueError
-            If a quaternion is zero or not finite.
-
-        See Also
-        --------
-        Rotation.as_quaternion, normalized
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> r = rk.Quaternion(1, 0, 0, 1).to_rotation()       # 1 + k: 90° about z
-        >>> r.as_euler("zyx", degrees=True).round(6)
-        array([90.,  0.,  0.])
-        >>> r.apply([1, 0, 0]).round(6)
-        array([0., 1., 0.])
-        """
-        from .rotation import Rotation
-
-        return Rotation.from_quat(self._q, scalar_first=True)
+    # `to_rotation` (the rotation of q / |q|) is defined in rotation.py and installed
+    # on this class there: it returns a Rotation, and rotation.py imports this module
+    # (a Rotation is built from and read as Quaternions), so this one cannot import
+    # rotation.py back without an import cycle.
 
     # ------------------------------------------------------------------ container
     def __len__(self) -> int:

@@ -30,8 +30,10 @@ import warnings
 import numpy as np
 
 from . import _rotkit as _rk
+from ._align import align_vectors as _align_vectors, mean as _mean, reduce as _reduce
 from ._arrays import angles_in, angles_out, as_real, batch_shape, broadcast_pair, check_finite, common_dtype, flat, last_dim
 from ._rng import NOT_GIVEN as _NOT_GIVEN, generator as _rng_generator, scipy_signature as _scipy_signature
+from ._groups import group_elements as _group_elements
 from .exceptions import GimbalLockWarning, NonFiniteError, OutOfRangeError, RotkitError, SequenceError, ShapeError
 from .quaternion import Quaternion
 
@@ -962,9 +964,8 @@ class Rotation(_rk._RotationBase):
         >>> bool(np.all(np.any(products[..., None].approx_equal(g), axis=-1)))
         True
         """
-        from ._groups import create_group
-
-        return create_group(cls, group, axis)
+        kind, elements = _group_elements(group, axis)
+        return cls.from_quat(elements) if kind == "quat" else cls.from_rotvec(elements)
 
     # ================================================================== readers
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
@@ -1383,8 +1384,6 @@ class Rotation(_rk._RotationBase):
         >>> bool(np.allclose(turned.vector, r.apply([2, -1, 2])))
         True
         """
-        from .quaternion import Quaternion
-
         return Quaternion.from_xyzw(self._quat if self._quat_out is None else self._quat_out)
 
     # ================================================================== operations
@@ -1975,9 +1974,7 @@ class Rotation(_rk._RotationBase):
         >>> rk.Rotation.identity(shape=(4, 5)).mean(axis=0).shape
         (5,)
         """
-        from ._align import mean
-
-        return mean(self, weights=weights, axis=axis)
+        return _wrap(_mean(self._quat, weights=weights, axis=axis))
 
     def reduce(self, left=None, right=None, return_indices: bool = False):
         """Reduce the rotations by symmetry groups to the ones of smallest angle.
@@ -2029,9 +2026,11 @@ class Rotation(_rk._RotationBase):
         >>> bool((cube[left] * p).approx_equal(q))
         True
         """
-        from ._align import reduce
-
-        return reduce(self, left=left, right=right, return_indices=return_indices)
+        # (a scipy Rotation, such as scipy's create_group, is converted)
+        lq = None if left is None else _rotation_arg(left, "left")._quat
+        rq = None if right is None else _rotation_arg(right, "right")._quat
+        out, li, ri = _reduce(self._quat, lq, rq)
+        return (_wrap(out), li, ri) if return_indices else _wrap(out)
 
     @staticmethod
     def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
@@ -2109,9 +2108,8 @@ class Rotation(_rk._RotationBase):
         >>> rot.as_rotvec(degrees=True).round(6)
         array([  0.,   0., -90.])
         """
-        from ._align import align_vectors
-
-        return align_vectors(a, b, weights=weights, return_sensitivity=return_sensitivity)
+        q, rssd, sens = _align_vectors(a, b, weights=weights, return_sensitivity=return_sensitivity)
+        return (_wrap(q), rssd, sens) if return_sensitivity else (_wrap(q), rssd)
 
     # ================================================================== container
     @property
@@ -2455,3 +2453,45 @@ def _check_out(out, shape, dtype) -> None:
             f"out must be a writeable C-contiguous array of shape {shape} and dtype {dtype}, "
             f"got shape {out.shape}, dtype {out.dtype}"
         )
+
+
+# Quaternion.to_rotation lives here, not in quaternion.py: it is the one Quaternion
+# method that needs Rotation, and this module already imports quaternion.py (the
+# import goes one way: quaternion.py knows nothing of rotations). Installed on the
+# class when this module is imported, which `import rotkit` always does.
+def to_rotation(self: Quaternion) -> "Rotation":
+    """The rotation of ``q / |q|``, as a :class:`rotkit.Rotation`.
+
+    The quaternion is normalized first, so any non-zero ``q`` is a rotation, the
+    one ``v ↦ q v q⁻¹``.
+
+    Returns
+    -------
+    rotation : Rotation
+        Rotations of shape ``shape``.
+
+    Raises
+    ------
+    ValueError
+        If a quaternion is zero or not finite.
+
+    See Also
+    --------
+    Rotation.as_quaternion, normalized
+
+    Examples
+    --------
+    >>> import rotkit as rk
+    >>> r = rk.Quaternion(1, 0, 0, 1).to_rotation()       # 1 + k: 90° about z
+    >>> r.as_euler("zyx", degrees=True).round(6)
+    array([90.,  0.,  0.])
+    >>> r.apply([1, 0, 0]).round(6)
+    array([0., 1., 0.])
+    """
+    return Rotation.from_quat(self._q, scalar_first=True)
+
+
+to_rotation.__qualname__ = "Quaternion.to_rotation"
+to_rotation.__module__ = Quaternion.__module__
+Quaternion.to_rotation = to_rotation
+del to_rotation

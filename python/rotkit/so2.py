@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
+from ._align import align_vectors_2d as _align_vectors_2d, mean_2d as _mean_2d
 from ._rng import NOT_GIVEN, generator, scipy_signature
 from ._arrays import angles_in, angles_out, as_real, bad_index, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
 from .exceptions import NonFiniteError, OutOfRangeError, ShapeError
@@ -849,9 +850,7 @@ class Rotation2D:
         >>> print(m.as_angle(degrees=True).round(6), np.degrees(np.arctan2(1, 3)).round(6))
         18.434949 18.434949
         """
-        from ._align import mean_2d
-
-        return mean_2d(self, weights)
+        return _wrap(_mean_2d(self._z, weights))
 
     @staticmethod
     def align_vectors(a, b, weights=None):
@@ -897,9 +896,8 @@ class Rotation2D:
         >>> print(r.as_angle(degrees=True).round(6), round(float(rssd), 12))
         90.0 0.0
         """
-        from ._align import align_vectors_2d
-
-        return align_vectors_2d(a, b, weights)
+        z, rssd = _align_vectors_2d(a, b, weights)
+        return _wrap(z), rssd
 
 
 def _finite(a: np.ndarray, name: str) -> None:
