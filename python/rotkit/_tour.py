@@ -19,6 +19,8 @@ from typing import List, Sequence
 
 import numpy as np
 
+import rotkit as rk  # the examples use the public API, as a reader would
+
 from .exceptions import OutOfRangeError
 
 __all__ = ["run", "agrees"]
@@ -406,8 +408,6 @@ SECTIONS = {2: [_s2], 3: [_s3], 4: [_s4], 5: [_s5], 6: [_s6], 7: [_s7], 8: [_s8]
 
 def run(section: int | None = None, color: str = "auto", stream=None) -> int:
     """Print the tour; return 0 if every example matches ERRATA.md's value, else 1."""
-    import rotkit as rk
-
     s = sys.stdout if stream is None else stream
     use_color = color == "always" or (
         color == "auto" and hasattr(s, "isatty") and s.isatty() and "NO_COLOR" not in os.environ

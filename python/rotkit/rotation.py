@@ -2459,7 +2459,7 @@ def _check_out(out, shape, dtype) -> None:
 # method that needs Rotation, and this module already imports quaternion.py (the
 # import goes one way: quaternion.py knows nothing of rotations). Installed on the
 # class when this module is imported, which `import rotkit` always does.
-def to_rotation(self: Quaternion) -> "Rotation":
+def to_rotation(self: Quaternion) -> Rotation:
     """The rotation of ``q / |q|``, as a :class:`rotkit.Rotation`.
 
     The quaternion is normalized first, so any non-zero ``q`` is a rotation, the

@@ -6,9 +6,13 @@ Rounding here is for display only; every number comes from rotkit's API.
 from __future__ import annotations
 
 import json
-from typing import List, Sequence
+from collections.abc import Sequence
+from typing import List
 
 import numpy as np
+
+from ..quaternion import Quaternion
+
 
 def _clean(x: float, prec: int | None) -> float:
     # Rounding for display only; + 0.0 turns -0.0 into 0.0 so nothing prints as "-0".
@@ -24,11 +28,9 @@ def _fmt_real(x: float, prec: int | None) -> str:
 
 
 def _fmt_quat(q: Sequence[float], prec: int | None) -> str:
-    import rotkit as rk
-
     c = [_clean(v, prec) for v in q]
     # format(), not str(): the CLI writes its own digits, whatever NumPy's print options are.
-    return rk.Quaternion(*c).format(prec)
+    return Quaternion(*c).format(prec)
 
 
 def _fmt_vec(v: Sequence[float], prec: int | None) -> str:

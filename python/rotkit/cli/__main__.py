@@ -1,0 +1,7 @@
+"""``python -m rotkit.cli``, the same as the ``rotkit`` command."""
+
+import sys
+
+from . import main
+
+sys.exit(main())
