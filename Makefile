@@ -34,7 +34,7 @@ test: build lint
 lint: build
 	$(VENV)/bin/ruff check python tests
 	$(VENV)/bin/mypy
-	$(PY) -m mypy.stubtest rotkit --allowlist stubtest-allowlist.txt
+	$(PY) -m mypy.stubtest rotkit --allowlist stubtest-allowlist.txt --mypy-config-file pyproject.toml
 	cargo fmt --all -- --check
 	cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 	cargo clippy --workspace --all-targets -- -D warnings -W clippy::undocumented_unsafe_blocks

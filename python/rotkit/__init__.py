@@ -12,6 +12,7 @@ Errors: a bad value raises :class:`RotkitError` (a ``ValueError``) or one of its
 subclasses, listed in :mod:`rotkit.exceptions`; a wrong type raises ``TypeError``.
 """
 
+from ._interp import RotationSpline, Slerp, nlerp, squad  # issue 4
 from ._rotkit import get_num_threads, set_num_threads, simd_backend
 from .exceptions import (
     GimbalLockWarning,
@@ -26,7 +27,6 @@ from .exceptions import (
 )
 from .quaternion import Quaternion
 from .rotation import Rotation
-from ._interp import RotationSpline, Slerp, nlerp, squad  # issue 4
 from .so2 import Rotation2D, complex_matrix
 
 __all__ = [

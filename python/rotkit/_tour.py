@@ -15,7 +15,7 @@ import math
 import os
 import sys
 import warnings
-from typing import List, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -78,7 +78,7 @@ class _Tour:
         self.s = stream
         self.color = color
         self.passed = 0
-        self.failed: List[str] = []
+        self.failed: list[str] = []
         enc = (getattr(stream, "encoding", None) or "ascii").lower()
         self.unicode = "utf" in enc
         self.current = ""

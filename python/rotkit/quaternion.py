@@ -23,11 +23,13 @@ from __future__ import annotations
 
 import copy as _copy
 import numbers
-from typing import ClassVar
+from collections.abc import Callable
+from typing import Any, ClassVar
 
 import numpy as np
 
-from . import _qformat, _rotkit as _rk
+from . import _qformat
+from . import _rotkit as _rk
 from ._arrays import as_real, batch_shape, broadcast_pair, common_dtype, last_dim
 from .exceptions import ShapeError
 
@@ -1113,7 +1115,8 @@ class Quaternion(_rk._QuaternionBase):
     # `to_rotation` (the rotation of q / |q|) is defined in rotation.py and installed
     # on this class there: it returns a Rotation, and rotation.py imports this module
     # (a Rotation is built from and read as Quaternions), so this one cannot import
-    # rotation.py back without an import cycle.
+    # rotation.py back without an import cycle. Declared here for type checkers.
+    to_rotation: ClassVar[Callable[[Quaternion], Any]]
 
     # ------------------------------------------------------------------ container
     def __len__(self) -> int:

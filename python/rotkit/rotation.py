@@ -23,17 +23,20 @@ array([0., 1., 0.])
 from __future__ import annotations
 
 import copy as _copy
-import math
 import sys
 import warnings
 
 import numpy as np
 
 from . import _rotkit as _rk
-from ._align import align_vectors as _align_vectors, mean as _mean, reduce as _reduce
+from ._align import align_vectors as _align_vectors
+from ._align import mean as _mean
+from ._align import reduce as _reduce
 from ._arrays import angles_in, angles_out, as_real, batch_shape, broadcast_pair, check_finite, common_dtype, flat, last_dim
-from ._rng import NOT_GIVEN as _NOT_GIVEN, generator as _rng_generator, scipy_signature as _scipy_signature
 from ._groups import group_elements as _group_elements
+from ._rng import NOT_GIVEN as _NOT_GIVEN
+from ._rng import generator as _rng_generator
+from ._rng import scipy_signature as _scipy_signature
 from .exceptions import GimbalLockWarning, NonFiniteError, OutOfRangeError, RotkitError, SequenceError, ShapeError
 from .quaternion import Quaternion
 

@@ -24,9 +24,10 @@ from __future__ import annotations
 import numpy as np
 
 from . import _rotkit as _rk
-from ._align import align_vectors_2d as _align_vectors_2d, mean_2d as _mean_2d
-from ._rng import NOT_GIVEN, generator, scipy_signature
+from ._align import align_vectors_2d as _align_vectors_2d
+from ._align import mean_2d as _mean_2d
 from ._arrays import angles_in, angles_out, as_real, bad_index, broadcast_pair, broadcast_rows, check_finite, common_dtype, flat, last_dim
+from ._rng import NOT_GIVEN, generator, scipy_signature
 from .exceptions import NonFiniteError, OutOfRangeError, ShapeError
 
 __all__ = ["Rotation2D", "complex_matrix"]

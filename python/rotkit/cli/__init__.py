@@ -135,7 +135,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         bad = [e for e in extra if e.startswith("-") and not _parse.looks_like_data(e)]
         if extra and (dest is None or bad):
             parser.error(f"unrecognized arguments: {' '.join(bad or extra)}")
-        if extra:
+        if extra and dest is not None:
             setattr(args, dest, list(getattr(args, dest) or []) + extra)
         if not hasattr(args, "func"):
             parser.print_help()

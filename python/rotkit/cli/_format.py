@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
-from typing import List
 
 import numpy as np
 
@@ -54,7 +53,7 @@ def _json_num(x: float, prec: int | None):
     return round(x, prec) + 0.0 if prec is not None else x
 
 
-def _quat_out(q_wxyz, order: str) -> List[float]:
+def _quat_out(q_wxyz, order: str) -> list[float]:
     q = [float(c) for c in q_wxyz]
     return q if order == "wxyz" else [q[1], q[2], q[3], q[0]]
 
@@ -62,12 +61,12 @@ def _quat_out(q_wxyz, order: str) -> List[float]:
 class _Out:
     """Collects results and prints them as text or as one JSON document."""
 
-    def __init__(self, args):
+    def __init__(self, args) -> None:
         self.fmt = args.format
         self.prec = args.precision
         self.order = getattr(args, "order", "wxyz")
-        self.records: List[dict] = []
-        self.lines: List[str] = []
+        self.records: list[dict] = []
+        self.lines: list[str] = []
 
     def quat(self, q_wxyz, label: str = "", **extra):
         self.records.append({**extra, "quat": [_json_num(c, self.prec) for c in _quat_out(q_wxyz, self.order)], "order": self.order})

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 import re
 import sys
-from typing import Iterable, List, Sequence
+from collections.abc import Iterable, Sequence
 
 __all__ = [
     "ParseError",
@@ -52,7 +52,7 @@ def _real(tok: str, what: str) -> float:
     return x
 
 
-def parse_reals(text: str, n: int | None = None, what: str = "numbers") -> List[float]:
+def parse_reals(text: str, n: int | None = None, what: str = "numbers") -> list[float]:
     """``"1,2,3"`` or ``"1 2 3"`` as a list of floats; exactly ``n`` of them if given."""
     toks = [t for t in _SPLIT.split(text.strip()) if t]
     if not toks:
@@ -63,7 +63,7 @@ def parse_reals(text: str, n: int | None = None, what: str = "numbers") -> List[
     return vals
 
 
-def _algebraic(text: str, units: str, what: str) -> List[float]:
+def _algebraic(text: str, units: str, what: str) -> list[float]:
     """Parse ``a + bi + cj + dk`` (only the letters in ``units``) into coefficients."""
     s = text.strip()
     comps = [0.0] * 4
@@ -96,7 +96,7 @@ def _is_algebraic(text: str) -> bool:
     return bool(re.search(r"[ijk]", text))
 
 
-def parse_quat(text: str, order: str = "wxyz") -> List[float]:
+def parse_quat(text: str, order: str = "wxyz") -> list[float]:
     """A quaternion as ``[w, x, y, z]``.
 
     Comma form is read in ``order`` (``wxyz`` as in the notes, or ``xyzw`` as in
@@ -122,7 +122,7 @@ def parse_complex(text: str) -> complex:
     raise ParseError(f"expected {what}, got {len(vals)} numbers in {text!r}")
 
 
-def parse_vector(text: str, n: int = 3, what: str = "a 3-vector such as 2,-1,2") -> List[float]:
+def parse_vector(text: str, n: int = 3, what: str = "a 3-vector such as 2,-1,2") -> list[float]:
     """``n`` reals; for 3-vectors a pure quaternion ``"-2i + 7j + 2k"`` is accepted too."""
     if n == 3 and _is_algebraic(text):
         c = _algebraic(text, "ijk", what)
@@ -156,14 +156,14 @@ def looks_like_data(tok: str) -> bool:
     return bool(re.match(r"^-(?:\d|\.\d|[ijk](?:$|[\s+\-,*\d]))", tok))
 
 
-def read_items(values: Sequence[str], stdin: Iterable[str] | None = None) -> List[str]:
+def read_items(values: Sequence[str], stdin: Iterable[str] | None = None) -> list[str]:
     """The positional values, or the lines of stdin when there are none or one is ``-``.
 
     Blank lines and lines starting with ``#`` are skipped."""
     if values and "-" not in values:
         return list(values)
     src = sys.stdin if stdin is None else stdin
-    out: List[str] = []
+    out: list[str] = []
     for v in values or ["-"]:
         if v != "-":
             out.append(v)

@@ -69,7 +69,7 @@ def _emit_rotation(out: _Out, R, kind: str, args, label: str = ""):
         shown = math.degrees(angle) if args.degrees else angle
         out.record(
             {"axis": [_json_num(c, out.prec) for c in axis], "angle": _json_num(shown, out.prec)},
-            f"{label}axis {_fmt_vec(axis, out.prec)}  angle {_fmt_real(shown, out.prec)}",
+            f"{label}axis {_fmt_vec([float(c) for c in axis], out.prec)}  angle {_fmt_real(shown, out.prec)}",
         )
     else:
         seq = _parse.parse_euler_kind(kind)
