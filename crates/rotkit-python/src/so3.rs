@@ -400,11 +400,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// Whether `a` is exactly a `numpy.ndarray` of float32 or float64, of one or two
 /// dimensions, the last of length `k`: what the constructors below take.
 fn plain_rows(a: &Bound<'_, PyAny>, k: usize) -> bool {
-    use numpy::{PyUntypedArray, PyUntypedArrayMethods};
-    if !a.get_type().is(a.py().get_type::<PyUntypedArray>()) {
-        return false;
-    }
-    let Ok(u) = a.cast::<PyUntypedArray>() else { return false };
+    use numpy::PyUntypedArrayMethods;
+    let Some(u) = crate::store::exact_array(a) else { return false };
     let shape = u.shape();
     matches!(shape.len(), 1 | 2) && shape.last() == Some(&k) && (is_f32(a) || a.cast::<numpy::PyArrayDyn<f64>>().is_ok())
 }
@@ -461,17 +458,14 @@ fn rotation_from_euler1<'py>(
 /// its row, the rotation held inline; else None.
 #[pyfunction]
 fn rotation_from_matrix1<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
-    use numpy::{PyArray2, PyUntypedArray, PyUntypedArrayMethods};
+    use numpy::{PyArray2, PyUntypedArrayMethods};
     fn one<'py, T: Float>(py: Python<'py>, m: &Bound<'py, PyArray2<T>>) -> PyResult<Bound<'py, PyAny>> {
         let row: [T; 9] = m.to_vec().ok().and_then(|v| v.try_into().ok()).expect("a C-contiguous (3, 3) array has 9 entries");
         let mut out = [[T::zero(); 4]];
         k::from_matrix(&[row], &mut out).map_err(|e| crate::errors::kernel_error("matrix", true, e))?;
         Ok(numpy::PyArray1::from_slice(py, &out[0]).into_any())
     }
-    if !m.get_type().is(py.get_type::<PyUntypedArray>()) {
-        return Ok(None);
-    }
-    let Ok(u) = m.cast::<PyUntypedArray>() else { return Ok(None) };
+    let Some(u) = crate::store::exact_array(m) else { return Ok(None) };
     if u.shape() != [3, 3] || !u.is_c_contiguous() {
         return Ok(None);
     }

@@ -20,6 +20,7 @@ use numpy::{PyArray1, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::gc::PyVisit;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyTuple, PyType};
+use pyo3::PyClass;
 use pyo3::{intern, PyTraverseError};
 
 /// One row of `K` numbers of either float type: a stored value (`K = 4`), or a vector
@@ -222,6 +223,15 @@ fn blank<'py>(cls: &Bound<'py, PyType>) -> PyResult<Bound<'py, PyAny>> {
     }
 }
 
+/// `a` as an array when it is exactly a `numpy.ndarray`, not a subclass (whose
+/// indexing or arithmetic may differ): what the single-value paths read.
+pub fn exact_array<'a, 'py>(a: &'a Bound<'py, PyAny>) -> Option<&'a Bound<'py, PyUntypedArray>> {
+    if !a.get_type().is(a.py().get_type::<PyUntypedArray>()) {
+        return None;
+    }
+    a.cast::<PyUntypedArray>().ok()
+}
+
 /// The `K` numbers of `a` when it is exactly a `numpy.ndarray` (not a subclass) of
 /// shape `(K,)`, float32 or float64; `None` otherwise.
 pub fn one_array<const K: usize>(a: &Bound<'_, PyAny>) -> Option<Vals<K>> {
@@ -230,8 +240,7 @@ pub fn one_array<const K: usize>(a: &Bound<'_, PyAny>) -> Option<Vals<K>> {
     fn read<T: Float, const K: usize>(a: &Bound<'_, PyAny>) -> Option<[T; K]> {
         a.cast::<PyArray1<T>>().ok()?.to_vec().ok()?.try_into().ok()
     }
-    let py = a.py();
-    if !a.get_type().is(py.get_type::<PyUntypedArray>()) || a.cast::<PyUntypedArray>().ok()?.ndim() != 1 {
+    if exact_array(a)?.ndim() != 1 {
         return None;
     }
     read::<f64, K>(a).map(Vals::F64).or_else(|| read::<f32, K>(a).map(Vals::F32))
@@ -260,41 +269,48 @@ fn quaternion_row(obj: &Bound<'_, PyAny>) -> Option<Row> {
     obj.cast::<QuaternionBase>().ok()?.try_borrow().ok()?.held.row(obj.py())
 }
 
-/// A new instance of `cls` holding `row` inline.
-fn rotation_like<'py>(cls: &Bound<'py, PyType>, row: Row) -> PyResult<Bound<'py, PyAny>> {
+/// A new instance of `cls`, a subclass of the storage class `S`, holding `held`.
+fn holding<'py, S>(cls: &Bound<'py, PyType>, held: Held) -> PyResult<Bound<'py, PyAny>>
+where
+    S: PyClass<Frozen = pyo3::pyclass::boolean_struct::False> + Holds,
+{
     let obj = blank(cls)?;
-    obj.cast::<RotationBase>()?.borrow_mut().held = Held::Row(row, None);
+    *obj.cast::<S>()?.borrow_mut().held_mut() = held;
     Ok(obj)
 }
 
-/// [`rotation_like`] for quaternions.
-fn quaternion_like<'py>(cls: &Bound<'py, PyType>, row: Row) -> PyResult<Bound<'py, PyAny>> {
-    let obj = blank(cls)?;
-    obj.cast::<QuaternionBase>()?.borrow_mut().held = Held::Row(row, None);
-    Ok(obj)
+/// The storage classes: each holds a [`Held`].
+trait Holds {
+    fn held_mut(&mut self) -> &mut Held;
+}
+impl Holds for RotationBase {
+    fn held_mut(&mut self) -> &mut Held {
+        &mut self.held
+    }
+}
+impl Holds for QuaternionBase {
+    fn held_mut(&mut self) -> &mut Held {
+        &mut self.held
+    }
 }
 
-/// A new rotation of class `cls` holding `value`: inline when it is one row (an array
-/// the caller has just made, so no one else holds it), else the array.
-pub fn rotation_of<'py>(cls: &Bound<'py, PyType>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let obj = blank(cls)?;
-    let held = match one_array::<4>(&value) {
+/// What a new instance holds for `value`, an array the caller has just made (so no one
+/// else holds it): its row inline when it is one row, else the array.
+fn held_of(value: Bound<'_, PyAny>) -> Held {
+    match one_array::<4>(&value) {
         Some(r) => Held::Row(r, None),
         None => Held::Array(value.unbind()),
-    };
-    obj.cast::<RotationBase>()?.borrow_mut().held = held;
-    Ok(obj)
+    }
+}
+
+/// A new rotation of class `cls` holding `value` ([`held_of`]).
+pub fn rotation_of<'py>(cls: &Bound<'py, PyType>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    holding::<RotationBase>(cls, held_of(value))
 }
 
 /// [`rotation_of`] for quaternions.
 pub fn quaternion_of<'py>(cls: &Bound<'py, PyType>, value: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let obj = blank(cls)?;
-    let held = match one_array::<4>(&value) {
-        Some(r) => Held::Row(r, None),
-        None => Held::Array(value.unbind()),
-    };
-    obj.cast::<QuaternionBase>()?.borrow_mut().held = held;
-    Ok(obj)
+    holding::<QuaternionBase>(cls, held_of(value))
 }
 
 /// Runs a batch kernel on one row.
@@ -355,14 +371,18 @@ use rotkit::batch::so3;
 #[pyfunction]
 fn rotation_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some((x, _)), Some((y, _))) = (rotation_row(a), rotation_row(b)) else { return Ok(None) };
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(so3::compose::<T>, x, y))).map(|r| rotation_like(cls, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(so3::compose::<T>, x, y)))
+        .map(|r| holding::<RotationBase>(cls, Held::Row(r, None)))
+        .transpose()
 }
 
 /// `a.inv()` for one rotation without a `_quat_out`, a new `cls`; else None.
 #[pyfunction]
 fn rotation_inv1<'py>(a: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     match rotation_row(a) {
-        Some((r, false)) => rotation_like(cls, on_row!(r, |q: [T]| Row::from(one(so3::inverse::<T>, q)))).map(Some),
+        Some((r, false)) => {
+            holding::<RotationBase>(cls, Held::Row(on_row!(r, |q: [T]| Row::from(one(so3::inverse::<T>, q))), None)).map(Some)
+        }
         _ => Ok(None),
     }
 }
@@ -422,21 +442,23 @@ fn rotation_slerp1<'py>(
     if !t.is_finite() {
         return Ok(None);
     }
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(|x, y, o| so3::slerp(x, y, &[t as T], o), x, y))).map(|r| rotation_like(cls, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(|x, y, o| so3::slerp(x, y, &[t as T], o), x, y)))
+        .map(|r| holding::<RotationBase>(cls, Held::Row(r, None)))
+        .transpose()
 }
 
 /// `p * q` for one quaternion each: the Hamilton product, inline; else None.
 #[pyfunction]
 fn quaternion_mul1<'py>(a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some(x), Some(y)) = (quaternion_row(a), quaternion_row(b)) else { return Ok(None) };
-    on_pair!(x, y, |x, y: [T]| Row::from(one2(mul_wxyz::<T>, x, y))).map(|r| quaternion_like(cls, r)).transpose()
+    on_pair!(x, y, |x, y: [T]| Row::from(one2(mul_wxyz::<T>, x, y))).map(|r| holding::<QuaternionBase>(cls, Held::Row(r, None))).transpose()
 }
 
 /// `q.conj()` for one quaternion, inline; else None.
 #[pyfunction]
 fn quaternion_conj1<'py>(a: &Bound<'py, PyAny>, cls: &Bound<'py, PyType>) -> PyResult<Option<Bound<'py, PyAny>>> {
     match quaternion_row(a) {
-        Some(r) => quaternion_like(cls, on_row!(r, |q: [T]| Row::from(one(conj_wxyz::<T>, q)))).map(Some),
+        Some(r) => holding::<QuaternionBase>(cls, Held::Row(on_row!(r, |q: [T]| Row::from(one(conj_wxyz::<T>, q))), None)).map(Some),
         None => Ok(None),
     }
 }
