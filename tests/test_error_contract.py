@@ -289,6 +289,44 @@ case("Rotation2D.from_matrix", "not orthogonal", lambda m: R2.from_matrix(m), [n
 case("Rotation2D.identity", "out-of-range count", lambda: R2.identity(-1), [], OR, "n")
 case("Rotation2D.identity", "wrong type", lambda: R2.identity("3"), [], TE, "n")
 
+# ------------------------------------------------------------ RigidTransform
+T = rk.RigidTransform
+E4 = np.eye(4)
+for name, fn, k, arg in [
+    ("RigidTransform.from_matrix", T.from_matrix, 16, "matrix"),
+    ("RigidTransform.from_exp_coords", T.from_exp_coords, 6, "exp_coords"),
+    ("RigidTransform.from_dual_quat", T.from_dual_quat, 8, "dual_quat"),
+    ("RigidTransform.from_pose7", T.from_pose7, 7, "pose"),
+    ("RigidTransform.from_translation", T.from_translation, 3, "translation"),
+]:
+    good = {16: E4, 6: np.zeros(6), 8: np.array([0.0, 0, 0, 1, 0, 0, 0, 0]), 7: np.array([0.0, 0, 0, 0, 0, 0, 1]), 3: np.zeros(3)}[k]
+    shape = good.shape
+    case(name, "wrong type", lambda fn=fn: fn("abc"), [], TE, arg)
+    case(name, "wrong shape", lambda a, fn=fn: fn(a), [np.ones(5)], SH, arg)
+    case(name, "empty batch", lambda a, fn=fn: fn(a), [np.zeros((0,) + shape)], Valid("empty", lambda r: len(r) == 0))
+    a = np.array([good, good]).astype(float)
+    a.reshape(2, -1)[1, 0] = NAN
+    case(name, "NaN or inf", lambda a, fn=fn: fn(a), [a], NF, rf"{arg}.*(?i:non-finite|nan|inf|finite)")
+    case(name, "wrong dtype (complex)", lambda a, fn=fn: fn(a), [good.astype(np.complex128)], TE, arg)
+bad_row = E4.copy()
+bad_row[3, 0] = 1.0
+case("RigidTransform.from_matrix", "last row not (0, 0, 0, 1)", lambda a: T.from_matrix(a), [np.array([E4, bad_row])], NR, r"matrix\[1\].*last row")
+case("RigidTransform.from_matrix", "reflection", lambda a: T.from_matrix(a), [np.diag([1.0, 1, -1, 1])], NR, r"matrix.*determinant")
+case("RigidTransform.from_dual_quat", "zero-norm real part", lambda a: T.from_dual_quat(a), [np.zeros((2, 8))], ZN, r"dual_quat\[0\].*zero norm")
+case("RigidTransform.from_pose7", "zero-norm quaternion", lambda a: T.from_pose7(a), [np.zeros(7)], ZN, r"pose.*zero norm")
+case("RigidTransform.from_components", "wrong type", lambda: T.from_components([0.0, 0, 0], np.eye(3)), [], TE, "rotation")
+case("RigidTransform.from_components", "shapes do not broadcast", lambda: T.from_components(np.zeros((2, 3)), R.identity(3)), [], SH, "broadcast")
+case("RigidTransform.apply", "NaN or inf", lambda: T.identity(2).apply([[0.0, 0, 0], [INF, 0, 0]]), [], NF, r"vector\[1\]")
+case("RigidTransform.apply", "wrong shape", lambda: T.identity().apply([1.0, 2]), [], SH, "vector")
+case("RigidTransform.apply", "shapes do not broadcast", lambda: T.identity(2).apply(np.zeros((3, 3))), [], SH, "broadcast")
+case("RigidTransform.__mul__", "shapes do not broadcast", lambda: T.identity(2) * T.identity(3), [], SH, "broadcast")
+case("RigidTransform.__pow__", "NaN or inf", lambda: T.identity() ** INF, [], NF, "n")
+case("RigidTransform.mean", "negative weights", lambda: T.identity(2).mean(weights=[1.0, -1]), [], OR, "weights")
+case("RigidTransform.mean", "wrong shape", lambda: T.identity(2).mean(weights=[1.0, 1, 1]), [], SH, "weights")
+case("RigidTransform.identity", "out-of-range count", lambda: T.identity(-1), [], OR, "num")
+case("RigidTransform.random", "out-of-range scale", lambda: T.random(translation_scale=-1.0), [], OR, "translation_scale")
+case("RigidTransform.__getitem__", "single value", lambda: T.identity()[0], [], TE, "Single transform")
+
 # ------------------------------------------------------------ set_num_threads
 
 
@@ -383,6 +421,10 @@ SINGLE_AND_BATCH = [
     ("Rotation2D.from_complex", lambda: R2.from_complex(0j), lambda: R2.from_complex([1j, 0j]), "z", ZN),
     ("Rotation2D.from_matrix", lambda: R2.from_matrix(np.diag([1.0, -1])), lambda: R2.from_matrix([np.eye(2), np.diag([1.0, -1])]), "matrix", NR),
     ("Rotation2D.apply", lambda: R2.from_angle(0.3).apply([NAN, 0.0]), lambda: R2.from_angle(0.3).apply([[0.0, 0], [NAN, 0]]), "points", NF),
+    ("RigidTransform.from_exp_coords", lambda: rk.RigidTransform.from_exp_coords([0.0, NAN, 0, 0, 0, 0]),
+     lambda: rk.RigidTransform.from_exp_coords([[0.0] * 6, [0.0, NAN, 0, 0, 0, 0]]), "exp_coords", NF),
+    ("RigidTransform.apply", lambda: rk.RigidTransform.identity().apply([NAN, 0, 0]),
+     lambda: rk.RigidTransform.identity().apply([[0.0, 0, 0], [NAN, 0, 0]]), "vector", NF),
 ]
 
 

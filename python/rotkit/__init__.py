@@ -1,7 +1,8 @@
 """rotkit: rotations for robotics.
 
 Unit complex numbers for 2D (:class:`Rotation2D`), quaternions for 3D
-(:class:`Quaternion`, :class:`Rotation`), with a Rust core and a NumPy API.
+(:class:`Quaternion`, :class:`Rotation`), rigid motions (:class:`RigidTransform`),
+with a Rust core and a NumPy API.
 
 Conventions (see docs/conventions.md): Hamilton product (``ij = k``); active
 rotations; ``Quaternion`` is ``w, x, y, z``; ``Rotation.from_quat``/``as_quat``
@@ -26,6 +27,7 @@ from .exceptions import (
     ZeroNormError,
 )
 from .quaternion import Quaternion
+from .rigid import RigidTransform
 from .rotation import Rotation
 from .so2 import Rotation2D, complex_matrix
 
@@ -36,6 +38,7 @@ __all__ = [
     "NotUniqueError",
     "OutOfRangeError",
     "Quaternion",
+    "RigidTransform",
     "Rotation",
     "Rotation2D",
     "RotationSpline",

@@ -3,7 +3,7 @@
 import builtins
 import itertools
 
-from rotkit import Rotation
+from rotkit import RigidTransform, Rotation  # noqa: F401  (RigidTransform: imported by the patched test file)
 
 try:
     from rotkit import Slerp

@@ -1,7 +1,8 @@
 """Load scipy's own Rotation test modules with rotkit swapped in.
 
 The test files ship inside scipy's wheel (``scipy/spatial/transform/tests/``:
-``test_rotation.py``, ``test_rotation_groups.py``, ``test_rotation_spline.py``).
+``test_rotation.py``, ``test_rotation_groups.py``, ``test_rotation_spline.py``,
+``test_rigid_transform.py``).
 They are read from the installed scipy at test time, never copied into this
 repository. A few lines are rewritten, each by an exact match so that a new scipy that moves
 them fails loudly here instead of silently testing scipy itself. Each
@@ -49,6 +50,12 @@ SUITES = {
     # helpers use them, and they are excluded.
     "test_rotation_spline.py": [
         ("from scipy.spatial.transform import Rotation, RotationSpline\n", "from _shims import Rotation, RotationSpline\n"),
+    ],
+    # scipy's private normalize_dual_quaternion is tested by the one test that is
+    # excluded; the name stays importable (as scipy's own helper, not rotkit's).
+    "test_rigid_transform.py": [
+        ("from scipy.spatial.transform import Rotation, RigidTransform\n", "from _shims import Rotation, RigidTransform\n"),
+        ("import scipy._lib.array_api_extra as xpx\n", "import scipy._lib.array_api_extra as xpx; from _shims import make_xp_test_case\n"),
     ],
 }
 

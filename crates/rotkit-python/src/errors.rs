@@ -81,7 +81,7 @@ pub fn class(e: &Error) -> Class {
     match e {
         Error::NonFinite { .. } | Error::Overflow { .. } => Class::NonFinite,
         Error::ZeroNorm { .. } => Class::ZeroNorm,
-        Error::NotARotation { .. } | Error::NotOrthogonal { .. } => Class::NotARotation,
+        Error::NotARotation { .. } | Error::NotOrthogonal { .. } | Error::NotRigid { .. } => Class::NotARotation,
         Error::LengthMismatch { .. } | Error::TooFew { .. } => Class::Shape,
         Error::BadSequence(SequenceError::AngleCount { .. }) => Class::Shape,
         Error::BadSequence(_) | Error::AxesNotOrthogonal { .. } => Class::Sequence,
@@ -134,6 +134,7 @@ pub fn message(e: &Error) -> String {
         }
         Error::NotOrthogonal { residual, tol } => format!("matrix is not orthogonal: |M^T M - I| = {residual:.3e} exceeds {tol:.1e}"),
         Error::AxesNotOrthogonal { .. } => "Consecutive axes must be orthogonal.".into(),
+        Error::NotRigid { what } => format!("not a rigid transformation: {what}"),
         Error::Overflow { what: "the turned vector" } => {
             "the turned vector is not finite: the vector is too large to turn in this precision (|v| near the float maximum)".into()
         }
@@ -223,6 +224,10 @@ pub fn value_error(arg: &str, index: Option<usize>, e: Error) -> PyErr {
         }
         (Error::NotARotation { .. }, None) => {
             format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix: {}", message(&e))
+        }
+        (Error::NotRigid { .. }, i) => {
+            let i = i.map(|i| format!(" {i}")).unwrap_or_default();
+            format!("Expected last row of transformation matrix{i} to be exactly [0, 0, 0, 1]: {}", message(&e))
         }
         _ => message(&e),
     };

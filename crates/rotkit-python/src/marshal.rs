@@ -224,7 +224,8 @@ impl<'py, T: Element> In<'py, T> {
 /// bandwidth floor: reads `(n, a)` rows and writes `(n, b)` rows through the same
 /// allocation, GIL release and threading as the real kernels
 /// ([`rotkit::batch::copy_floor`]). `(a, b)` is one of the shapes of the
-/// memory-bound ops: (4, 4), (8, 4), (7, 3), (3, 3), (4, 3), (4, 9), (9, 4), (3, 4).
+/// memory-bound ops: (4, 4), (8, 4), (7, 3), (3, 3), (4, 3), (4, 9), (9, 4), (3, 4), and the
+/// rigid motions' (7, 7), (14, 7), (10, 3), (7, 16), (16, 7).
 #[pyfunction]
 pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize) -> PyResult<Bound<'py, PyAny>> {
     fn imp<'py, T: Float>(py: Python<'py>, src: &Bound<'py, PyAny>, b: usize) -> PyResult<Bound<'py, PyAny>> {
@@ -237,7 +238,7 @@ pub fn copy_floor<'py>(py: Python<'py>, src: &Bound<'py, PyAny>, cols_out: usize
                 }
             };
         }
-        shapes!((4, 4), (8, 4), (7, 3), (3, 3), (4, 3), (4, 9), (9, 4), (3, 4))
+        shapes!((4, 4), (8, 4), (7, 3), (3, 3), (4, 3), (4, 9), (9, 4), (3, 4), (7, 7), (14, 7), (10, 3), (7, 16), (16, 7))
     }
     if is_f32(src) {
         imp::<f32>(py, src, cols_out)

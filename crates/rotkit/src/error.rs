@@ -28,6 +28,13 @@ pub enum Error {
         /// The determinant.
         det: f64,
     },
+    /// A matrix given as a rigid motion that is not one (its last row is not
+    /// `(0, 0, 0, 1)`).
+    #[error("not a rigid motion: {what}")]
+    NotRigid {
+        /// What is wrong.
+        what: &'static str,
+    },
     /// A matrix too far from orthogonal for the operation (or too ill-conditioned to
     /// project in this precision).
     #[error("matrix is not orthogonal: |MᵀM − I| = {residual:.3e} exceeds {tol:.1e}")]

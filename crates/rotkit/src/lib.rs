@@ -35,6 +35,7 @@
 //! | [`quaternion`]        | general quaternion algebra                                   |
 //! | [`so3`], [`euler`]    | 3D rotations and their conversions                           |
 //! | [`so2`]               | 2D rotations as unit complex numbers                         |
+//! | [`se3`]               | rigid motions of space: a rotation and a translation         |
 //! | [`batch`] (`std`)     | the same formulas over slices: SIMD backends and threads     |
 //! | [`interop`]           | `From` conversions for `mint`, `nalgebra` and `glam` (features) |
 //!
@@ -65,6 +66,7 @@ pub mod lanes;
 pub mod linalg;
 pub mod quaternion;
 pub mod scalar;
+pub mod se3;
 pub mod so2;
 pub mod so3;
 
@@ -72,5 +74,6 @@ pub use error::{Error, Result};
 pub use euler::EulerSeq;
 pub use quaternion::Quaternion;
 pub use scalar::Real;
+pub use se3::RigidTransform;
 pub use so2::UnitComplex;
 pub use so3::UnitQuaternion;

@@ -115,6 +115,20 @@ fn all_ops<T: Real>(n: usize) -> Vec<(String, Vec<u64>)> {
     push("quat norm", &o1);
     batch::so2::slerp(&z, &z[..1], &t, &mut o2);
     push("so2 slerp", o2.as_flattened());
+    // Rigid motions: rows of 7 (the translation, then the rotation).
+    let pose: Vec<[T; 7]> = rot.iter().zip(&vec3).map(|(q, v)| [v[0], v[1], v[2], q[0], q[1], q[2], q[3]]).collect();
+    let pose_b: Vec<[T; 7]> = pose.iter().rev().copied().collect();
+    let mut o7 = vec![[T::zero(); 7]; n];
+    batch::se3::compose(&pose, &pose_b, &mut o7);
+    push("se3 compose", o7.as_flattened());
+    batch::se3::compose(&pose[..1], &pose_b, &mut o7);
+    push("se3 compose 1×n", o7.as_flattened());
+    batch::se3::inverse(&pose, &mut o7);
+    push("se3 inverse", o7.as_flattened());
+    for inverse in [false, true] {
+        batch::se3::apply(&pose, &vec3, inverse, &mut o3).unwrap();
+        push("se3 apply", o3.as_flattened());
+    }
     got
 }
 

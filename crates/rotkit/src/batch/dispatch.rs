@@ -568,6 +568,19 @@ mod avx2 {
                     [s.avx._mm256_cvtps_pd(t[0]), s.avx._mm256_cvtps_pd(t[1]), s.avx._mm256_cvtps_pd(t[2]), s.avx._mm256_cvtps_pd(t[3])];
                 return lanes_of(s, [cast(w[0]), cast(w[1]), cast(w[2]), cast(w[3])]);
             }
+            if let (7, Some(f)) = (K, T::as_f64s(flat)) {
+                // Rigid motions (t, q): each row read as its first four numbers and its
+                // last four (overlapping in the fourth), two 4×4 transposes.
+                let lo = s.deinterleave_shfl_f64s([m256d(&f[0..4]), m256d(&f[7..11]), m256d(&f[14..18]), m256d(&f[21..25])]);
+                let hi = s.deinterleave_shfl_f64s([m256d(&f[3..7]), m256d(&f[10..14]), m256d(&f[17..21]), m256d(&f[24..28])]);
+                return lanes_of(s, [lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], hi[3]]);
+            }
+            if let (7, Some(f)) = (K, T::as_f32s(flat)) {
+                let lo = transpose4(s, [m128(&f[0..4]), m128(&f[7..11]), m128(&f[14..18]), m128(&f[21..25])]);
+                let hi = transpose4(s, [m128(&f[3..7]), m128(&f[10..14]), m128(&f[17..21]), m128(&f[24..28])]);
+                let w = |x: __m128| -> f64x4 { cast(s.avx._mm256_cvtps_pd(x)) };
+                return lanes_of(s, [w(lo[0]), w(lo[1]), w(lo[2]), w(hi[0]), w(hi[1]), w(hi[2]), w(hi[3])]);
+            }
             if let (3, Some(f)) = (K, T::as_f64s(flat)) {
                 // a = x0 y0 | z0 x1, b = y1 z1 | x2 y2, c = z2 x3 | y3 z3 (128-bit halves).
                 let (a, b, c): (__m256d, __m256d, __m256d) = (cast(m256d(&f[0..4])), cast(m256d(&f[4..8])), cast(m256d(&f[8..12])));
@@ -622,6 +635,29 @@ mod avx2 {
                     ];
                     for (i, r) in transpose4(s, c).iter().enumerate() {
                         f[4 * i..4 * i + 4].copy_from_slice(&cast::<__m128, [f32; 4]>(*r));
+                    }
+                    return;
+                }
+            }
+            if K == 7 {
+                // The inverse of load's: each row written as its first four numbers, then
+                // its last four (the fourth, written twice, is the same number).
+                if let Some(f) = T::as_f64s_mut(flat) {
+                    let lo: [f64x4; 4] = s.interleave_shfl_f64s([v[0].1, v[1].1, v[2].1, v[3].1]);
+                    let hi: [f64x4; 4] = s.interleave_shfl_f64s([v[3].1, v[4].1, v[5].1, v[6].1]);
+                    for i in 0..4 {
+                        f[7 * i..7 * i + 4].copy_from_slice(&cast::<f64x4, [f64; 4]>(lo[i]));
+                        f[7 * i + 3..7 * i + 7].copy_from_slice(&cast::<f64x4, [f64; 4]>(hi[i]));
+                    }
+                    return;
+                }
+                if let Some(f) = T::as_f32s_mut(flat) {
+                    let c = |k: usize| s.avx._mm256_cvtpd_ps(cast(v[k].1));
+                    let lo = transpose4(s, [c(0), c(1), c(2), c(3)]);
+                    let hi = transpose4(s, [c(3), c(4), c(5), c(6)]);
+                    for i in 0..4 {
+                        f[7 * i..7 * i + 4].copy_from_slice(&cast::<__m128, [f32; 4]>(lo[i]));
+                        f[7 * i + 3..7 * i + 7].copy_from_slice(&cast::<__m128, [f32; 4]>(hi[i]));
                     }
                     return;
                 }

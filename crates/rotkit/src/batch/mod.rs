@@ -22,6 +22,7 @@
 pub mod dispatch;
 pub mod interp;
 pub mod quat;
+pub mod se3;
 pub mod so2;
 pub mod so3;
 pub mod special;
@@ -175,6 +176,31 @@ pub(crate) fn try_map<I: Sync, O: Send>(
         let len = o.len();
         for (k, (o, x)) in o.iter_mut().zip(&inp[s..s + len]).enumerate() {
             match f(x) {
+                Ok(v) => *o = v,
+                Err(e) => {
+                    first.offer(s + k, e);
+                    return;
+                }
+            }
+        }
+    });
+    first.into_result()
+}
+
+/// `out[i] = f(a[i], b[i])?`, where `a` or `b` may have length 1 (broadcast). On
+/// failure returns the first failing index and its error; `out` is then partly written.
+pub(crate) fn try_zip_map<A: Sync, B: Sync, O: Send>(
+    a: &[A],
+    b: &[B],
+    out: &mut [O],
+    f: impl Fn(&A, &B) -> Result<O> + Sync,
+) -> core::result::Result<(), (usize, Error)> {
+    let n = out.len();
+    assert!(fits(a.len(), n) && fits(b.len(), n), "try_zip_map: operand lengths {} and {} do not broadcast to {n}", a.len(), b.len());
+    let first = First::new();
+    chunks_at(out, |o, s| {
+        for (k, o) in o.iter_mut().enumerate() {
+            match f(at(a, s + k), at(b, s + k)) {
                 Ok(v) => *o = v,
                 Err(e) => {
                     first.offer(s + k, e);

@@ -37,14 +37,14 @@ fn unit<T: Real>(a: &Q<T>) -> UnitQuaternion<T> {
 
 /// Whether a row has a NaN or inf.
 #[inline(always)]
-fn not_finite<T: Real, const K: usize>(row: &[T; K]) -> bool {
+pub(super) fn not_finite<T: Real, const K: usize>(row: &[T; K]) -> bool {
     !row.iter().all(|c| c.is_finite())
 }
 
 /// The first row with a NaN or inf, as a kernel error: a read-only pass (split over
 /// the pool for long inputs), cheap next to the kernel, so that nothing is written for
 /// bad input.
-fn first_non_finite<T: Real, const K: usize>(rows: &[[T; K]], what: &'static str) -> Result<(), Fail> {
+pub(super) fn first_non_finite<T: Real, const K: usize>(rows: &[[T; K]], what: &'static str) -> Result<(), Fail> {
     match find_first(rows, not_finite) {
         Some(i) => Err((i, Error::NonFinite { what })),
         None => Ok(()),
@@ -255,7 +255,7 @@ impl<T: Real> Kernel<3, 0, 0, 3> for ByMatrix<T> {
 /// component at or past [`Real::INF_FROM`] (a float32 vector near `f32::MAX`, turned,
 /// can round past it although the f64 value is finite; cargo fuzz found it).
 #[inline(always)]
-fn not_representable<T: Real, L: Lane>(r: [L; 3]) -> L::Mask {
+pub(super) fn not_representable<T: Real, L: Lane>(r: [L; 3]) -> L::Mask {
     let lim = r[0].splat(T::INF_FROM);
     !(r[0].abs().lt(lim) & r[1].abs().lt(lim) & r[2].abs().lt(lim))
 }

@@ -125,6 +125,12 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline(always)]
     pub fn to_rotvec(self) -> [T; 3] {
+        self.to_rotvec_wide().map(T::narrow)
+    }
+
+    /// [`to_rotvec`](Self::to_rotvec) before its rounding to `T`.
+    #[inline(always)]
+    pub(crate) fn to_rotvec_wide(self) -> [f64; 3] {
         // The canonical sign (w ≥ 0) changes neither |v| nor |w|, so it is applied to the
         // scale last, off the chain sqrt → atan2 → division that bounds a batch's speed
         // (a row's chain is longer than the reorder window: 45 → 29 ns per row at 10⁶,
@@ -134,7 +140,7 @@ impl<T: Real> UnitQuaternion<T> {
         let (n, w) = (norm3(q.x, q.y, q.z), q.w.abs());
         let scale = if n == 0.0 { 2.0 / w } else { 2.0 * n.atan2(w) / n };
         let scale = scale.neg_if(super::formulas::canonical_flip(q));
-        [scale * q.x, scale * q.y, scale * q.z].map(T::narrow)
+        [scale * q.x, scale * q.y, scale * q.z]
     }
 
     /// From modified Rodrigues parameters `p = n tan(θ/4)`:
