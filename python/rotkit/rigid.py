@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import copy as _copy
 import sys
+from math import isfinite as _isfinite
 
 import numpy as np
 
@@ -40,12 +41,21 @@ from .rotation import Rotation, _batch_shape, _broadcast, _from_scipy
 
 __all__ = ["RigidTransform"]
 
+# Module-level names for the single-motion paths: a module attribute lookup costs a
+# tenth of a single call.
+_new = object.__new__
+_compose, _inverse, _powf = _rk.se3_compose, _rk.se3_inverse, _rk.se3_powf
+
 
 def _wrap(pose: np.ndarray) -> "RigidTransform":
-    t = RigidTransform.__new__(RigidTransform)
+    t = _new(RigidTransform)
     t._pose = pose
-    t._raw = None
     return t
+
+
+def _shaped(out: np.ndarray, shape: tuple) -> np.ndarray:
+    """A kernel's ``(n, k)`` (or single ``(k,)``) result in the batch shape ``shape``."""
+    return out if len(shape) <= 1 else out.reshape(shape + out.shape[-1:])
 
 
 def _rotation(r, name: str = "rotation") -> Rotation:
@@ -121,7 +131,7 @@ class RigidTransform:
     # `_pose`: the motions as an array (..., 7): x, y, z, qx, qy, qz, qw. `_raw`: the
     # matrix given with normalize=False (what as_matrix returns), else None.
     _pose: np.ndarray
-    _raw: np.ndarray | None
+    _raw: np.ndarray | None = None
 
     def __init__(self, matrix, normalize: bool = True, copy: bool = True):
         m = as_real(matrix, "matrix")
@@ -562,7 +572,7 @@ class RigidTransform:
         if self._raw is not None:
             return self._raw
         p = self._pose
-        return _rk.se3_to_matrix(flat(p, 7)).reshape(p.shape[:-1] + (4, 4))
+        return _rk.se3_to_matrix(_rows(p, 7)).reshape(p.shape[:-1] + (4, 4))
 
     def as_components(self) -> tuple[np.ndarray, Rotation]:
         """The translation and the rotation.
@@ -598,7 +608,7 @@ class RigidTransform:
         array([0., 0., 0., 1., 2., 3.])
         """
         p = self._pose
-        return _rk.se3_to_exp_coords(flat(p, 7)).reshape(p.shape[:-1] + (6,))
+        return _shaped(_rk.se3_to_exp_coords(_rows(p, 7)), p.shape[:-1])
 
     def as_dual_quat(self, *, scalar_first: bool = False) -> np.ndarray:
         """The unit dual quaternions: the real part ``q``, then the dual ``½ t q``.
@@ -619,7 +629,7 @@ class RigidTransform:
         array([1., 0., 0., 0., 0., 1., 0., 0.])
         """
         p = self._pose
-        return _rk.se3_to_dual_quat(flat(p, 7), bool(scalar_first)).reshape(p.shape[:-1] + (8,))
+        return _shaped(_rk.se3_to_dual_quat(_rows(p, 7), bool(scalar_first)), p.shape[:-1])
 
     def as_pose7(self, *, scalar_first: bool = False) -> np.ndarray:
         """7-number poses: ``x, y, z, qx, qy, qz, qw`` (ROS's ``geometry_msgs/Pose``).
@@ -640,7 +650,7 @@ class RigidTransform:
         array([1., 2., 3., 1., 0., 0., 0.])
         """
         p = self._pose
-        return _rk.se3_to_pose7(flat(p, 7), bool(scalar_first)).reshape(p.shape)
+        return _shaped(_rk.se3_to_pose7(_rows(p, 7), bool(scalar_first)), p.shape[:-1])
 
     @property
     def rotation(self) -> Rotation:
@@ -778,6 +788,12 @@ class RigidTransform:
         >>> (a * r).apply([1, 0, 0]).round(6)
         array([1., 1., 0.])
         """
+        if type(other) is RigidTransform:  # one motion each, the common case in control loops
+            a, b = self._pose, other._pose
+            if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:
+                t = _new(RigidTransform)
+                t._pose = _compose(a, b)
+                return t
         if not isinstance(other, RigidTransform):
             if isinstance(other, Rotation) or _from_scipy(other) is not None:
                 other = RigidTransform.from_rotation(other)
@@ -835,7 +851,11 @@ class RigidTransform:
         array([-1., -2., -3.])
         """
         p = self._pose
-        return _wrap(_rk.se3_inverse(flat(p, 7)).reshape(p.shape))
+        if p.ndim == 1:
+            t = _new(RigidTransform)
+            t._pose = _inverse(p)
+            return t
+        return _wrap(_shaped(_inverse(_rows(p, 7)), p.shape[:-1]))
 
     def __pow__(self, n, modulus=None) -> "RigidTransform":
         """The motion along the same screw, `n` times as far: ``exp(n log(T))``.
@@ -864,9 +884,11 @@ class RigidTransform:
         >>> (rk.RigidTransform.from_translation([2, 0, 0]) ** 0.5).translation
         array([1., 0., 0.])
         """
+        p = self._pose
+        if type(n) is float and p.ndim == 1 and modulus is None and _isfinite(n):
+            return _wrap(_powf(p, np.array([n], p.dtype)))
         if modulus is not None:
             raise TypeError("modular exponentiation is not supported for RigidTransform")
-        p = self._pose
         t = as_real(n, "n")
         if t.ndim != 0:
             raise ShapeError(f"the exponent n must be a real number, got shape {t.shape}")
@@ -878,7 +900,7 @@ class RigidTransform:
             return self.inv()
         if tn == 0:
             return RigidTransform.identity(shape=p.shape[:-1])._astype(p.dtype)
-        return _wrap(_rk.se3_powf(flat(p, 7), t.astype(p.dtype).reshape(1, 1)).reshape(p.shape))
+        return _wrap(_shaped(_rk.se3_powf(_rows(p, 7), t.astype(p.dtype).reshape((1,) if p.ndim == 1 else (1, 1))), p.shape[:-1]))
 
     def _astype(self, dtype) -> "RigidTransform":
         return _wrap(self._pose.astype(dtype, copy=False))
