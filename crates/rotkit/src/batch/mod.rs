@@ -282,19 +282,19 @@ fn at<A>(a: &[A], i: usize) -> &A {
 }
 
 /// The first failure of a split call: the smallest index offered, with its error.
-struct First(std::sync::Mutex<Option<(usize, Error)>>);
+pub(crate) struct First(std::sync::Mutex<Option<(usize, Error)>>);
 
 impl First {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         First(std::sync::Mutex::new(None))
     }
-    fn offer(&self, i: usize, e: Error) {
+    pub(crate) fn offer(&self, i: usize, e: Error) {
         let mut g = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if g.as_ref().is_none_or(|(j, _)| i < *j) {
             *g = Some((i, e));
         }
     }
-    fn into_result(self) -> core::result::Result<(), (usize, Error)> {
+    pub(crate) fn into_result(self) -> core::result::Result<(), (usize, Error)> {
         match self.0.into_inner().unwrap_or_else(|e| e.into_inner()) {
             Some(f) => Err(f),
             None => Ok(()),

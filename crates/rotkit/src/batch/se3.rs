@@ -147,17 +147,58 @@ pub fn from_matrix<T: Real>(m: &[[T; 16]], out: &mut [P<T>]) -> Result<(), Fail>
     })
 }
 
+/// `se3::formulas::exp_series`, flagging rows beyond π (or not finite).
+struct FromExp;
+
+impl Kernel<6, 0, 0, 7> for FromExp {
+    #[inline(always)]
+    fn eval<L: Lane>(&self, x: [L; 6], _: [L; 0], _: [L; 0]) -> ([L; 7], L::Mask) {
+        let (q, t, outside) = formulas::exp_series([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+        (join(q, t), outside)
+    }
+}
+
 /// From exponential coordinates `(ωx, ωy, ωz, vx, vy, vz)` ([`RigidTransform::exp`]).
 ///
+/// Rotation angles up to π, nearly all in practice, take the vectorized series; the
+/// rest are redone in their chunk by the scalar method.
+///
 /// # Errors
-/// At the first row with a NaN or inf, or whose `|ω|²` overflows.
-pub fn from_exp_coords<T: Real>(xi: &[[T; 6]], out: &mut [P<T>]) -> Result<(), Fail> {
-    try_map(xi, out, |x| RigidTransform::exp(*x).map(RigidTransform::to_pose7))
+/// At the first row with a NaN or inf, or whose `|ω|²` overflows; `out` is then partly
+/// written.
+pub fn from_exp_coords<T: Storage>(xi: &[[T; 6]], out: &mut [P<T>]) -> Result<(), Fail> {
+    let first = super::First::new();
+    lanes(&FromExp, (xi, none(), none()), out, |s, o| {
+        for (k, slot) in o.iter_mut().enumerate() {
+            let x = &xi[s + k];
+            let w = [x[0], x[1], x[2]].map(T::widen);
+            if not_finite(x) || crate::so3::rotvec::outside_rotvec_series(w) {
+                match RigidTransform::exp(*x) {
+                    Ok(t) => *slot = t.to_pose7(),
+                    Err(e) => first.offer(s + k, e),
+                }
+            }
+        }
+        None
+    });
+    first.into_result()
+}
+
+/// `se3::formulas::log` of a motion stored with precision `T`.
+struct ToExp<T>(PhantomData<T>);
+
+impl<T: Real> Kernel<7, 0, 0, 6> for ToExp<T> {
+    #[inline(always)]
+    fn eval<L: Lane>(&self, a: [L; 7], _: [L; 0], _: [L; 0]) -> ([L; 6], L::Mask) {
+        let (q, t) = split(a);
+        let (w, v) = formulas::log(crate::so3::formulas::read_stored::<T, L>(q), t);
+        ([w[0], w[1], w[2], v[0], v[1], v[2]], a[0].none())
+    }
 }
 
 /// The exponential coordinates ([`RigidTransform::log`]).
-pub fn to_exp_coords<T: Real>(a: &[P<T>], out: &mut [[T; 6]]) {
-    map(a, out, |r| pose(r).log());
+pub fn to_exp_coords<T: Storage>(a: &[P<T>], out: &mut [[T; 6]]) {
+    lanes(&ToExp::<T>(PhantomData), (a, none(), none()), out, super::ignore);
 }
 
 /// `a[i]^t[i]` ([`RigidTransform::powf`]), broadcasting length 1.

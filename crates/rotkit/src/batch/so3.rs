@@ -366,9 +366,20 @@ pub fn from_rotvec<T: Storage>(v: &[V<T>], out: &mut [Q<T>]) -> Result<(), Fail>
     Ok(())
 }
 
+/// `so3::rotvec::to_rotvec_lanes` of a rotation stored with precision `T`.
+struct ToRotvec<T>(PhantomData<T>);
+
+impl<T: Real> Kernel<4, 0, 0, 3> for ToRotvec<T> {
+    const UNROLL: usize = 2;
+    #[inline(always)]
+    fn eval<L: Lane>(&self, q: [L; 4], _: [L; 0], _: [L; 0]) -> ([L; 3], L::Mask) {
+        (crate::so3::rotvec::to_rotvec_lanes(read_stored::<T, L>(xyzw(q))).0, q[0].none())
+    }
+}
+
 /// To rotation vectors ([`UnitQuaternion::to_rotvec`]).
-pub fn to_rotvec<T: Real>(q: &[Q<T>], out: &mut [V<T>]) {
-    map(q, out, |a| unit(a).to_rotvec());
+pub fn to_rotvec<T: Storage>(q: &[Q<T>], out: &mut [V<T>]) {
+    lanes(&ToRotvec::<T>(PhantomData), (q, none(), none()), out, super::ignore);
 }
 
 /// From modified Rodrigues parameters. Errors at the first non-finite triple, before

@@ -47,67 +47,81 @@ pub fn apply_inverse<T: Real, L: Lane>(q: Quaternion<L>, t: V<L>, p: V<L>) -> V<
     rotate_stored::<T, L>(back, [p[0] - t[0], p[1] - t[1], p[2] - t[2]])
 }
 
-/// Below this `θ²` the coefficients of [`v_coefficients`] and [`v_inv_coefficient`] are
+/// Below this `θ²` the coefficients `B` and `C` of [`exp_series`] and [`v_inv_c`] are
 /// taken from their Taylor series: at `θ² = 1/4` the first omitted term is below 1e-17
-/// of the sum, and the closed forms have lost at most `6/θ²`, 24 ulps of a coefficient
-/// whose term is itself `θ²` smaller than the result.
-const SERIES_BELOW: f64 = 0.25;
+/// of the sum, and the closed forms above it have lost at most `6/θ²`, 24 ulps of a
+/// coefficient whose term is itself `θ²` smaller than the result.
+pub(crate) const SERIES_BELOW: f64 = 0.25;
 
-/// `B(θ) = (θ − sin θ)/θ³` given `θ²`, for `V(ω) = I + A [ω]× + B [ω]×²`, where
-/// `A = (1 − cos θ)/θ² = 2 (sin(θ/2)/θ)²` is exact from the rotation's quaternion and
-/// needs no function here. The series `Σ (−θ²)ᵏ/(2k + 3)!` near 0; the closed form,
-/// through libm's `sin`, above.
-#[inline]
-pub fn v_b(theta2: f64) -> f64 {
-    if theta2 < SERIES_BELOW {
-        let x = theta2;
-        // 1/3! − x/5! + x²/7! − x³/9! + x⁴/11! − x⁵/13! + x⁶/15!, by Horner.
-        let c = [
-            1.0 / 6.0,
-            -1.0 / 120.0,
-            1.0 / 5040.0,
-            -1.0 / 362_880.0,
-            1.0 / 39_916_800.0,
-            -1.0 / 6_227_020_800.0,
-            1.0 / 1_307_674_368_000.0,
-        ];
-        c.iter().rev().fold(0.0, |acc, &k| Lane::mul_add(acc, x, k))
-    } else {
-        let th = Lane::sqrt(theta2);
-        (th - th.sin()) / (th * theta2)
-    }
-}
-
-/// `C(θ) = (1 − (θ/2) cot(θ/2))/θ²` given `θ²`, for
-/// `V(ω)⁻¹ = I − ½ [ω]× + C [ω]×²` (θ ≤ π, where `cot(θ/2) ≥ 0` is finite). The series
-/// `1/12 + θ²/720 + θ⁴/30240 + θ⁶/1209600 + …` near 0; above, the closed form with the
-/// half angle's sine and cosine.
-#[inline]
-pub fn v_inv_c(theta2: f64) -> f64 {
-    if theta2 < SERIES_BELOW {
-        let x = theta2;
-        // The Bernoulli series of (1 − (θ/2)cot(θ/2))/θ²: Σ |B₂ₖ| θ^(2k−2) / (2k)!.
-        let c = [
-            1.0 / 12.0,
-            1.0 / 720.0,
-            1.0 / 30_240.0,
-            1.0 / 1_209_600.0,
-            1.0 / 47_900_160.0,
-            691.0 / 1_307_674_368_000.0,
-            1.0 / 74_724_249_600.0,
-        ];
-        c.iter().rev().fold(0.0, |acc, &k| Lane::mul_add(acc, x, k))
-    } else {
-        let th = Lane::sqrt(theta2);
-        let (s, c) = (0.5 * th).sin_cos();
-        (1.0 - 0.5 * th * c / s) / theta2
-    }
-}
-
-/// `A [ω]× u + B [ω]×² u` for `[ω]× u = ω × u`: the part of `V(ω) u` beyond `u`.
+/// `Σ c[k] xᵏ` by Horner's rule.
 #[inline(always)]
-pub fn v_rest(w: V<f64>, u: V<f64>, a: f64, b: f64) -> V<f64> {
+fn horner<L: Lane>(x: L, c: &[f64]) -> L {
+    let mut k = c.len() - 1;
+    let mut p = x.splat(c[k]);
+    while k > 0 {
+        k -= 1;
+        p = p.mul_add(x, x.splat(c[k]));
+    }
+    p
+}
+
+/// `B(θ) = (θ − sin θ)/θ³` as `Σ (−θ²)ᵏ/(2k + 3)!` (θ² below [`SERIES_BELOW`]).
+const B_SERIES: [f64; 7] =
+    [1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362_880.0, 1.0 / 39_916_800.0, -1.0 / 6_227_020_800.0, 1.0 / 1_307_674_368_000.0];
+
+/// `C(θ) = (1 − (θ/2) cot(θ/2))/θ²` as the Bernoulli series `Σ |B₂ₖ| θ^(2k−2)/(2k)!`
+/// (θ² below [`SERIES_BELOW`]).
+const C_SERIES: [f64; 7] =
+    [1.0 / 12.0, 1.0 / 720.0, 1.0 / 30_240.0, 1.0 / 1_209_600.0, 1.0 / 47_900_160.0, 691.0 / 1_307_674_368_000.0, 1.0 / 74_724_249_600.0];
+
+/// `exp(ξ)` of exponential coordinates `ξ = (ω, v)` with `θ = |ω| ≤ π`, with no call
+/// and no branch: the rotation from the rotation vector's series
+/// (`so3::rotvec::rotvec_series`, which also gives `θ²`, `k = sin(θ/2)/θ` and
+/// `cos(θ/2)`), and the translation `V(ω) v = v + A ω×v + B ω×(ω×v)` with
+/// `A = (1 − cos θ)/θ² = 2k²` and `B = (θ − sin θ)/θ³ = (1 − 2k cos(θ/2))/θ²`
+/// (`sin θ = 2 sin(θ/2) cos(θ/2)`), `B` from its series below [`SERIES_BELOW`].
+/// The mask marks the lanes beyond π (or not finite), where the values are meaningless.
+#[inline(always)]
+pub fn exp_series<L: Lane>(w: V<L>, v: V<L>) -> (Quaternion<L>, V<L>, L::Mask) {
+    let s = crate::so3::rotvec::rotvec_series(w);
+    let (k, c, theta2) = (s.k, s.q.w, s.theta2);
+    let kk = k + k;
+    let a = kk * k;
+    let direct = (theta2.splat(1.0) - kk * c) / theta2;
+    let b = L::select(theta2.lt(theta2.splat(SERIES_BELOW)), horner(theta2, &B_SERIES), direct);
+    let r = v_rest(w, v, a, b);
+    (s.q, [v[0] + r[0], v[1] + r[1], v[2] + r[2]], s.outside)
+}
+
+/// `B(θ) = (θ − sin θ)/θ³` for `θ² ≥` [`SERIES_BELOW`], through libm's `sin`: for
+/// rotation vectors beyond π, which [`exp_series`] leaves.
+#[inline]
+pub fn v_b_beyond(theta2: f64) -> f64 {
+    let th = Lane::sqrt(theta2);
+    (th - th.sin()) / (th * theta2)
+}
+
+/// The exponential coordinates `(ω, V(ω)⁻¹ t)` of a motion whose rotation `q` is unit
+/// (as read), with no call and no branch: `ω` the rotation vector
+/// (`so3::rotvec::to_rotvec_lanes`, θ ≤ π) and `V(ω)⁻¹ = I − ½ [ω]× + C [ω]×²`,
+/// `C = (1 − (θ/2) cot(θ/2))/θ²`, from the quaternion's own `sin(θ/2) = |v|` and
+/// `cos(θ/2) = |w|` (θ ≤ π, so `cot(θ/2) ≥ 0` is finite), or from its series below
+/// [`SERIES_BELOW`].
+#[inline(always)]
+pub fn log<L: Lane>(q: Quaternion<L>, t: V<L>) -> (V<L>, V<L>) {
+    let (w, sin_half, cos_half) = crate::so3::rotvec::to_rotvec_lanes(q);
+    let theta2 = crate::so3::formulas::dot3(w, w);
+    let th = theta2.sqrt();
+    let direct = (theta2.splat(1.0) - theta2.splat(0.5) * th * cos_half / sin_half) / theta2;
+    let c = L::select(theta2.lt(theta2.splat(SERIES_BELOW)), horner(theta2, &C_SERIES), direct);
+    let r = v_rest(w, t, theta2.splat(-0.5), c);
+    (w, [t[0] + r[0], t[1] + r[1], t[2] + r[2]])
+}
+
+/// `a ω×u + b ω×(ω×u)`: the part of `V(ω) u` (or of `V(ω)⁻¹ u`) beyond `u`.
+#[inline(always)]
+pub fn v_rest<L: Lane>(w: V<L>, u: V<L>, a: L, b: L) -> V<L> {
     let wu = crate::so3::formulas::cross(w, u);
     let wwu = crate::so3::formulas::cross(w, wu);
-    [Lane::mul_add(a, wu[0], b * wwu[0]), Lane::mul_add(a, wu[1], b * wwu[1]), Lane::mul_add(a, wu[2], b * wwu[2])]
+    [a.mul_add(wu[0], b * wwu[0]), a.mul_add(wu[1], b * wwu[1]), a.mul_add(wu[2], b * wwu[2])]
 }

@@ -165,12 +165,23 @@ impl<T: Real> RigidTransform<T> {
             return Err(Error::NonFinite { what: "exponential coordinates" });
         }
         let (w, v) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+        if !crate::so3::rotvec::outside_rotvec_series(w) {
+            // θ ≤ π: the branch-free series the batch kernel runs, so the same bits.
+            let (q, t, _) = crate::lanes::fused(
+                #[inline(always)]
+                || formulas::exp_series::<f64>(w, v),
+            );
+            return Ok(Self::from_parts(t.map(T::narrow), UnitQuaternion::new_unchecked(Quaternion::narrowed(q))));
+        }
+        // Beyond π (the rotation vector is not reduced): libm's sin and cos.
         let theta2 = dot3(w, w);
         if !theta2.is_finite() {
             return Err(Error::Overflow { what: "the rotation angle squared" });
         }
         let rotation = UnitQuaternion::<T>::from_rotvec([xi[0], xi[1], xi[2]])?;
-        let rest = formulas::v_rest(w, v, v_a(theta2), formulas::v_b(theta2));
+        let th = theta2.sqrt();
+        let k = (0.5 * th).sin() / th;
+        let rest = formulas::v_rest(w, v, 2.0 * k * k, formulas::v_b_beyond(theta2));
         Ok(Self::from_parts([v[0] + rest[0], v[1] + rest[1], v[2] + rest[2]].map(T::narrow), rotation))
     }
 
@@ -178,11 +189,11 @@ impl<T: Real> RigidTransform<T> {
     /// `v = V(ω)⁻¹ t`, `V(ω)⁻¹ = I − ½[ω]× + C [ω]×²`,
     /// `C = (1 − (θ/2) cot(θ/2))/θ²` (its series near 0).
     pub fn log(self) -> [T; 6] {
-        let w = self.rotation.to_rotvec_wide();
-        let t = self.translation.map(T::widen);
-        let theta2 = dot3(w, w);
-        let rest = formulas::v_rest(w, t, -0.5, formulas::v_inv_c(theta2));
-        let v = [t[0] + rest[0], t[1] + rest[1], t[2] + rest[2]];
+        let q = crate::so3::formulas::read_stored::<T, f64>(self.rotation.quaternion().wide());
+        let (w, v) = crate::lanes::fused(
+            #[inline(always)]
+            || formulas::log::<f64>(q, self.translation.map(T::widen)),
+        );
         [w[0], w[1], w[2], v[0], v[1], v[2]].map(T::narrow)
     }
 
@@ -232,19 +243,6 @@ impl<T: Real> RigidTransform<T> {
         let t = crate::so3::formulas::hamilton(d, n.conj_lanes());
         let rotation = UnitQuaternion::new_unchecked(Quaternion::narrowed(n));
         Ok(Self::from_parts([2.0 * t.x, 2.0 * t.y, 2.0 * t.z].map(T::narrow), rotation))
-    }
-}
-
-/// `A(θ) = (1 − cos θ)/θ² = 2 (sin(θ/2)/θ)²` given `θ²`: its series
-/// `Σ (−θ²)ᵏ/(2k + 2)!` near 0, the half-angle form (no cancellation) above.
-fn v_a(theta2: f64) -> f64 {
-    if theta2 < 0.25 {
-        let c = [1.0 / 2.0, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40_320.0, 1.0 / 3_628_800.0, -1.0 / 479_001_600.0, 1.0 / 87_178_291_200.0];
-        c.iter().rev().fold(0.0, |acc, &k| acc.mul_add(theta2, k))
-    } else {
-        let th = theta2.sqrt();
-        let s = (0.5 * th).sin() / th;
-        2.0 * s * s
     }
 }
 

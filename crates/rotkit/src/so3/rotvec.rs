@@ -27,6 +27,26 @@ use num_traits::Float as _;
 /// mpmath and to no worse than scipy on the same vectors.
 #[inline(always)]
 pub(crate) fn from_rotvec_series<L: Lane>(v: [L; 3]) -> (Quaternion<L>, L::Mask) {
+    let s = rotvec_series(v);
+    (s.q, s.outside)
+}
+
+/// [`from_rotvec_series`] with the numbers it computes on the way, for the formulas
+/// that need them too (`se3::formulas::exp_series`).
+pub(crate) struct RotvecSeries<L: Lane> {
+    /// The unit quaternion.
+    pub q: Quaternion<L>,
+    /// `θ² = |v|²` (rounded once).
+    pub theta2: L,
+    /// `sin(θ/2)/θ`, the double-double the vector part is scaled by, rounded.
+    pub k: L,
+    /// The lanes outside the series' domain, θ > π or not finite.
+    pub outside: L::Mask,
+}
+
+/// See [`from_rotvec_series`].
+#[inline(always)]
+pub(crate) fn rotvec_series<L: Lane>(v: [L; 3]) -> RotvecSeries<L> {
     let [x, y, z] = v;
     // |v|² = w + w_lo, less the two sums' roundings (see above).
     let (px, py, pz) = (x * x, y * y, z * z);
@@ -36,7 +56,7 @@ pub(crate) fn from_rotvec_series<L: Lane>(v: [L; 3]) -> (Quaternion<L>, L::Mask)
     let (s_hi, s_lo, c) = half_angle_sincos(w, w_lo);
     // v (s_hi + s_lo), rounded once by the FMA.
     let q = Quaternion { w: c, x: x.mul_add(s_hi, x * s_lo), y: y.mul_add(s_hi, y * s_lo), z: z.mul_add(s_hi, z * s_lo) };
-    (q, outside_rotvec_series(v))
+    RotvecSeries { q, theta2: w, k: s_hi + s_lo, outside: outside_rotvec_series(v) }
 }
 
 /// Whether `v` is outside the domain of [`from_rotvec_series`]: `|v|² > π²` (θ > π),
@@ -48,6 +68,25 @@ pub(crate) fn outside_rotvec_series<L: Lane>(v: [L; 3]) -> L::Mask {
     let [x, y, z] = v;
     let w = (x * x + y * y) + z * z;
     !w.le(w.splat(crate::lanes::PI2))
+}
+
+/// The rotation vector `θ n`, θ in [0, π], of a unit quaternion (as read, `|q| = 1`),
+/// with `sin(θ/2)` and `cos(θ/2)` (`|v|` and `|w|`), branch-free over lanes.
+///
+/// θ = 2·atan2(|v|, |w|) by the core's `atan2` (`lanes::atan2`, within 0.7 ulp, where
+/// glibc's is correctly rounded but cannot be vectorized), and the scale `θ/|v|` stays
+/// accurate as |v| → 0, where the `acos` form loses half its digits. The canonical
+/// sign (w ≥ 0) changes neither |v| nor |w|, so it is applied to the scale last, off
+/// the chain sqrt → atan2 → division. At exactly π the axis sign follows the vector part.
+#[inline(always)]
+pub(crate) fn to_rotvec_lanes<L: Lane>(q: Quaternion<L>) -> ([L; 3], L, L) {
+    let n = crate::scalar::norm4_lanes(q.x, q.y, q.z, q.w.splat(0.0));
+    let w = q.w.abs();
+    let two = w.splat(2.0);
+    let half = crate::lanes::atan2_nonneg(n, w);
+    let scale = L::select(n.eq(n.splat(0.0)), two / w, (half + half) / n);
+    let scale = scale.neg_if(super::formulas::canonical_flip(q));
+    ([scale * q.x, scale * q.y, scale * q.z], n, w)
 }
 
 /// The unit quaternion of a finite rotation vector, in f64: [`from_rotvec_series`]
@@ -131,16 +170,11 @@ impl<T: Real> UnitQuaternion<T> {
     /// [`to_rotvec`](Self::to_rotvec) before its rounding to `T`.
     #[inline(always)]
     pub(crate) fn to_rotvec_wide(self) -> [f64; 3] {
-        // The canonical sign (w ≥ 0) changes neither |v| nor |w|, so it is applied to the
-        // scale last, off the chain sqrt → atan2 → division that bounds a batch's speed
-        // (a row's chain is longer than the reorder window: 45 → 29 ns per row at 10⁶,
-        // one thread).
-        // The same bits as scaling `canonical()`: a sign flip is exact.
         let q = super::formulas::read_stored::<T, f64>(self.quaternion().wide());
-        let (n, w) = (norm3(q.x, q.y, q.z), q.w.abs());
-        let scale = if n == 0.0 { 2.0 / w } else { 2.0 * n.atan2(w) / n };
-        let scale = scale.neg_if(super::formulas::canonical_flip(q));
-        [scale * q.x, scale * q.y, scale * q.z]
+        crate::lanes::fused(
+            #[inline(always)]
+            || to_rotvec_lanes(q).0,
+        )
     }
 
     /// From modified Rodrigues parameters `p = n tan(θ/4)`:
