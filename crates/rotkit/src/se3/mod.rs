@@ -211,8 +211,9 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// The unit dual quaternion `r + ε d` of the motion: `r = q` with `w ≥ 0` (the
-    /// canonical sign, as scipy's `as_dual_quat`), `d = ½ t q` (with `t` as the pure
-    /// quaternion `(0, t)`), both `w, x, y, z`.
+    /// canonical sign; scipy's `as_dual_quat` takes the sign its matrix-to-quaternion
+    /// conversion gives, which may differ: `(r, d)` and `(−r, −d)` are the same
+    /// motion), `d = ½ t q` (with `t` as the pure quaternion `(0, t)`), both `w, x, y, z`.
     pub fn to_dual_quat(self) -> (Quaternion<T>, Quaternion<T>) {
         let r = self.rotation.canonical();
         let q = r.quaternion().wide();
