@@ -29,7 +29,7 @@ CLASSES = {
     "rotkit.quaternion": ["Quaternion"],
     "rotkit.so2": ["Rotation2D"],
     "rotkit._interp": ["Slerp", "RotationSpline"],
-    "rotkit.rigid": ["RigidTransform"],
+    "rotkit.rigid": ["RigidTransform", "Sclerp"],
 }
 FUNCTIONS = {"rotkit.so2": ["complex_matrix"], "rotkit._interp": ["nlerp", "squad"]}
 # Special methods that are part of the documented API (operators, containers).

@@ -326,6 +326,9 @@ case("RigidTransform.mean", "wrong shape", lambda: T.identity(2).mean(weights=[1
 case("RigidTransform.identity", "out-of-range count", lambda: T.identity(-1), [], OR, "num")
 case("RigidTransform.random", "out-of-range scale", lambda: T.random(translation_scale=-1.0), [], OR, "translation_scale")
 case("RigidTransform.__getitem__", "single value", lambda: T.identity()[0], [], TE, "Single transform")
+case("Sclerp", "unsorted times", lambda: rk.Sclerp([0.0, 2, 1], T.identity(3)), [], RE, "times")
+case("Sclerp", "too few keyframes", lambda: rk.Sclerp([0.0], T.identity(1)), [], SH, "transforms")
+case("Sclerp.__call__", "out-of-range time", lambda: rk.Sclerp([0.0, 1], T.identity(2))(1.5), [], OR, "times")
 
 # ------------------------------------------------------------ set_num_threads
 

@@ -302,3 +302,51 @@ def test_dual_quaternions_are_normalized_as_scipy():
     d = got.as_dual_quat()
     np.testing.assert_allclose(np.linalg.norm(d[:, :4], axis=1), 1, atol=1e-15)
     np.testing.assert_allclose((d[:, :4] * d[:, 4:]).sum(axis=1), 0, atol=1e-15)
+
+
+# ------------------------------------------------------------------ Sclerp
+
+
+def test_sclerp_is_pytransform3d_screw_interpolation():
+    """pytransform3d's transform_sclerp(A, B, t) (via the matrix log) on each segment."""
+    from pytransform3d.transformations import transform_sclerp
+
+    keys = random_tf((4,))
+    times = np.array([0.0, 0.5, 2.0, 2.25])
+    s = rk.Sclerp(times, keys)
+    q = np.linspace(0, 2.25, 23)
+    got = s(q).as_matrix()
+    m = keys.as_matrix()
+    for j, t in enumerate(q):
+        i = min(max(np.searchsorted(times, t, side="left") - 1, 0), 2)
+        a = (t - times[i]) / (times[i + 1] - times[i])
+        np.testing.assert_allclose(got[j], transform_sclerp(m[i], m[i + 1], a), atol=1e-12, err_msg=str(t))
+
+
+def test_sclerp_passes_the_keyframes_and_follows_a_screw():
+    keys = random_tf((3,))
+    s = rk.Sclerp([0, 1, 3], keys)
+    np.testing.assert_allclose(s([0, 1, 3]).as_matrix(), keys.as_matrix(), atol=1e-13)
+    # Equal steps along a segment are equal motions (a constant screw): T(t+h) = T(t) step.
+    a, b, c = s(1.5), s(2.0), s(2.5)
+    np.testing.assert_allclose((a.inv() * b).as_matrix(), (b.inv() * c).as_matrix(), atol=1e-12)
+    assert s(0.5).single and s([0.5]).shape == (1,)
+    # Pure translations interpolate linearly.
+    lin = rk.Sclerp([0, 2], rk.RigidTransform.from_translation([[0, 0, 0], [4, -2, 2]]))
+    np.testing.assert_allclose(lin(0.5).translation, [1, -0.5, 0.5], atol=1e-15)
+
+
+def test_sclerp_bad_input():
+    keys = random_tf((3,))
+    with pytest.raises(rk.OutOfRangeError, match="times"):
+        rk.Sclerp([0, 1, 2], keys)(2.5)
+    with pytest.raises(rk.RotkitError, match="times"):
+        rk.Sclerp([0, 1, 1], keys)
+    with pytest.raises(rk.ShapeError, match="transforms"):
+        rk.Sclerp([0, 1], keys)
+    with pytest.raises(rk.ShapeError, match="at least 2"):
+        rk.Sclerp([0], keys[:1])
+    with pytest.raises(TypeError, match="RigidTransform"):
+        rk.Sclerp([0, 1], rk.Rotation.identity(2))
+    with pytest.raises(rk.OutOfRangeError, match="times"):  # as Slerp: NaN is outside the range
+        rk.Sclerp([0, 1, 2], keys)(np.nan)

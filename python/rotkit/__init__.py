@@ -27,7 +27,7 @@ from .exceptions import (
     ZeroNormError,
 )
 from .quaternion import Quaternion
-from .rigid import RigidTransform
+from .rigid import RigidTransform, Sclerp
 from .rotation import Rotation
 from .so2 import Rotation2D, complex_matrix
 
@@ -43,6 +43,7 @@ __all__ = [
     "Rotation2D",
     "RotationSpline",
     "RotkitError",
+    "Sclerp",
     "SequenceError",
     "ShapeError",
     "Slerp",

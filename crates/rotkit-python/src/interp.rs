@@ -179,6 +179,51 @@ fn so3_slerp_eval<'py>(
     dispatch!(q, imp(py, times, q, rotvecs, t))
 }
 
+/// Checks keyframe times against `(n, 7)` rigid motions and returns each segment's
+/// exponential coordinates, `(n - 1, 6)`.
+#[pyfunction]
+fn se3_sclerp_keys<'py>(py: Python<'py>, times: &Bound<'py, PyAny>, poses: &Bound<'py, PyAny>) -> Out<'py> {
+    fn imp<'py, T: Float>(py: Python<'py>, times: &Bound<'py, PyAny>, p: &Bound<'py, PyAny>) -> Out<'py> {
+        let (ta, pa) = (column::<T>("times", times)?, input::<T>("transforms", p, 7)?);
+        let (t, x) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 7>(&pa));
+        let out = output::<T>(py, x.len().saturating_sub(1), 6);
+        k::sclerp_keys(t, x, rows_mut::<T, 6>(&mut out.readwrite())).map_err(|e| value_error("times", None, e))?;
+        Ok(out.into_any())
+    }
+    dispatch!(poses, imp(py, times, poses))
+}
+
+/// Screw linear interpolation of checked keyframes at `(m, 1)` query times (or `(1,)`).
+#[pyfunction]
+fn se3_sclerp_eval<'py>(
+    py: Python<'py>,
+    times: &Bound<'py, PyAny>,
+    poses: &Bound<'py, PyAny>,
+    logs: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+) -> Out<'py> {
+    fn imp<'py, T: Float>(
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+        p: &Bound<'py, PyAny>,
+        l: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+    ) -> Out<'py> {
+        let (ta, pa, la, (sa, single)) =
+            (column::<T>("times", times)?, input::<T>("transforms", p, 7)?, input::<T>("logs", l, 6)?, query::<T>("times", t)?);
+        let (kt, x, lg, s) = (rows::<T, 1>(&ta).as_flattened(), rows::<T, 7>(&pa), rows::<T, 6>(&la), query_times(&sa));
+        check_keys(kt.len(), x.len(), lg.len() + 1)?;
+        let out = output::<T>(py, s.len(), 7);
+        {
+            let mut o = out.readwrite();
+            let o = rows_mut::<T, 7>(&mut o);
+            run(py, s.len(), || k::sclerp_eval(kt, x, lg, s, o)).map_err(|e| kernel_error("times", single, e))?;
+        }
+        Ok(out.into_any())
+    }
+    dispatch!(poses, imp(py, times, poses, logs, t))
+}
+
 fn check_keys(n_times: usize, n_rot: usize, n_aux: usize) -> PyResult<()> {
     if n_times != n_rot || n_aux != n_rot || n_rot < 2 {
         return Err(crate::errors::new_err(
@@ -345,6 +390,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(so3_align_vectors, m)?)?;
     m.add_function(wrap_pyfunction!(so3_slerp_keys, m)?)?;
     m.add_function(wrap_pyfunction!(so3_slerp_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(se3_sclerp_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(se3_sclerp_eval, m)?)?;
     m.add_function(wrap_pyfunction!(so3_squad_keys, m)?)?;
     m.add_function(wrap_pyfunction!(so3_squad_eval, m)?)?;
     m.add_function(wrap_pyfunction!(so3_spline_keys, m)?)?;

@@ -176,3 +176,24 @@ fn batch_errors_name_the_first_bad_row() {
     let id = [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]];
     assert!(matches!(se3::apply(&id, &v, false, &mut o3), Err((4, Error::NonFinite { .. }))));
 }
+
+#[test]
+fn sclerp_passes_the_keyframes_and_slides_a_translation_linearly() {
+    let keys: Vec<[f64; 7]> = motions(3, 11).iter().map(|t| t.to_pose7()).collect();
+    let times = [0.0, 1.0, 3.0];
+    let mut logs = vec![[0.0; 6]; 2];
+    rotkit::batch::interp::sclerp_keys(&times, &keys, &mut logs).unwrap();
+    let mut out = vec![[0.0; 7]; 3];
+    rotkit::batch::interp::sclerp_eval(&times, &keys, &logs, &times, &mut out).unwrap();
+    for i in 0..3 {
+        let (a, b) = (RigidTransform::from_pose7(out[i]).unwrap(), RigidTransform::from_pose7(keys[i]).unwrap());
+        assert!(close(a.to_matrix().as_flattened(), b.to_matrix().as_flattened(), 1e-13), "keyframe {i}");
+    }
+    let line = [RigidTransform::<f64>::identity().to_pose7(), RigidTransform::from_translation([4.0, -2.0, 2.0]).to_pose7()];
+    let mut l = vec![[0.0; 6]; 1];
+    rotkit::batch::interp::sclerp_keys(&[0.0, 2.0], &line, &mut l).unwrap();
+    let mut o = vec![[0.0; 7]; 1];
+    rotkit::batch::interp::sclerp_eval(&[0.0, 2.0], &line, &l, &[0.5], &mut o).unwrap();
+    assert!(close(&o[0][..3], &[1.0, -0.5, 0.5], 1e-15));
+    assert!(rotkit::batch::interp::sclerp_eval(&[0.0, 2.0], &line, &l, &[2.5], &mut o).is_err());
+}

@@ -6,7 +6,7 @@ use super::try_map;
 use crate::so2::stats::{align_vectors_2d, circular_mean};
 use crate::so3::align::align_vectors;
 use crate::so3::{mean, spline};
-use crate::{Error, Quaternion, Real, UnitComplex, UnitQuaternion};
+use crate::{Error, Quaternion, Real, RigidTransform, UnitComplex, UnitQuaternion};
 use alloc::vec::Vec;
 use num_complex::Complex;
 
@@ -79,6 +79,33 @@ pub fn slerp_keys_xyzw<T: Real>(times: &[T], q: &[Q<T>], out: &mut [V<T>]) -> Re
 pub fn slerp_eval_xyzw<T: Real>(times: &[T], q: &[Q<T>], rotvecs: &[V<T>], t: &[T], out: &mut [Q<T>]) -> Result<(), Fail> {
     let u = unit(q);
     try_map(t, out, |&t| spline::slerp_at(times, &u, rotvecs, t).map(o))
+}
+
+/// A rigid-motion row `[x, y, z, qx, qy, qz, qw]` as the scalar methods see it.
+fn motion<T: Real>(a: &[T; 7]) -> RigidTransform<T> {
+    RigidTransform::from_parts([a[0], a[1], a[2]], UnitQuaternion::new_unchecked(Quaternion::from_xyzw([a[3], a[4], a[5], a[6]])))
+}
+
+/// Checks keyframe times and writes the exponential coordinates `log(Tᵢ⁻¹ Tᵢ₊₁)` of
+/// each segment of screw linear interpolation (the rotation angle at most π: the
+/// shorter way round).
+pub fn sclerp_keys<T: Real>(times: &[T], poses: &[[T; 7]], out: &mut [[T; 6]]) -> Result<(), Error> {
+    spline::check_times(times, poses.len())?;
+    for (i, o_) in out.iter_mut().enumerate() {
+        *o_ = (motion(&poses[i]).inverse() * motion(&poses[i + 1])).log();
+    }
+    Ok(())
+}
+
+/// Screw linear interpolation at the query times `t`: on the segment `i` with
+/// `t ∈ (tᵢ, tᵢ₊₁]`, `Tᵢ exp(α ξᵢ)` with `α = (t − tᵢ)/(tᵢ₊₁ − tᵢ)` and `ξᵢ` from
+/// [`sclerp_keys`]: the motion along the screw from `Tᵢ` to `Tᵢ₊₁` at a constant rate.
+pub fn sclerp_eval<T: Real>(times: &[T], poses: &[[T; 7]], logs: &[[T; 6]], t: &[T], out: &mut [[T; 7]]) -> Result<(), Fail> {
+    try_map(t, out, |&t| {
+        let (i, a) = spline::segment_closed(times, t)?;
+        let step = RigidTransform::exp(logs[i].map(|c| c * a))?;
+        Ok((motion(&poses[i]) * step).to_pose7())
+    })
 }
 
 /// Checks keyframe times and writes squad's control points.
