@@ -326,6 +326,13 @@ case("RigidTransform.mean", "wrong shape", lambda: T.identity(2).mean(weights=[1
 case("RigidTransform.identity", "out-of-range count", lambda: T.identity(-1), [], OR, "num")
 case("RigidTransform.random", "out-of-range scale", lambda: T.random(translation_scale=-1.0), [], OR, "translation_scale")
 case("RigidTransform.__getitem__", "single value", lambda: T.identity()[0], [], TE, "Single transform")
+DQ = rk.DualQuaternion
+case("DualQuaternion", "wrong shape", lambda: DQ([1.0, 0, 0]), [], SH, "real")
+case("DualQuaternion", "wrong type", lambda: DQ("abc"), [], TE, "real")
+case("DualQuaternion.inv", "zero-norm real part", lambda: DQ(np.array([[1.0, 0, 0, 0], [0, 0, 0, 0]])).inv(), [], ZN, r"d\[1\]")
+case("DualQuaternion.normalized", "zero-norm real part", lambda: DQ([0.0, 0, 0, 0], [1.0, 0, 0, 0]).normalized(), [], ZN, "d")
+case("DualQuaternion.log", "negative real part", lambda: DQ([-1.0, 0, 0, 0]).log(), [], NU, "d")
+case("DualQuaternion.inv", "NaN or inf", lambda: DQ([1.0, NAN, 0, 0]).inv(), [], NF, "d")
 case("Sclerp", "unsorted times", lambda: rk.Sclerp([0.0, 2, 1], T.identity(3)), [], RE, "times")
 case("Sclerp", "too few keyframes", lambda: rk.Sclerp([0.0], T.identity(1)), [], SH, "transforms")
 case("Sclerp.__call__", "out-of-range time", lambda: rk.Sclerp([0.0, 1], T.identity(2))(1.5), [], OR, "times")

@@ -15,6 +15,7 @@ subclasses, listed in :mod:`rotkit.exceptions`; a wrong type raises ``TypeError`
 
 from ._interp import RotationSpline, Slerp, nlerp, squad  # issue 4
 from ._rotkit import get_num_threads, set_num_threads, simd_backend
+from .dual import DualQuaternion
 from .exceptions import (
     GimbalLockWarning,
     NonFiniteError,
@@ -32,6 +33,7 @@ from .rotation import Rotation
 from .so2 import Rotation2D, complex_matrix
 
 __all__ = [
+    "DualQuaternion",
     "GimbalLockWarning",
     "NonFiniteError",
     "NotARotationError",

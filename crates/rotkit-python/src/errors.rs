@@ -188,6 +188,9 @@ pub fn message(e: &Error) -> String {
         }
         Error::BadOption { what: "the derivative order", got, .. } => format!("`order` must be 0, 1 or 2; got {got}"),
         Error::BadOption { what: "the number of threads", got, .. } => format!("n must be a positive number of threads; got {got}"),
+        Error::Undefined { what: "the logarithm at a negative real part" } => {
+            "the logarithm of a dual quaternion whose real part is a negative real number is not unique (every axis is as good)".into()
+        }
         Error::Undefined { .. } => "Cannot return sensitivity matrix with an infinite weight or one vector pair".into(),
         Error::Domain { what: "y >= 0" } => "y must be >= 0".into(),
         Error::Domain { what } => format!("y, x must have {what}"),

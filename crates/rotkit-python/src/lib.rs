@@ -8,6 +8,7 @@
 //! Arrays arrive from `python/rotkit` already C-contiguous, of dtype float32 or
 //! float64, and flattened to two dimensions `(n, k)`; the façade restores shapes.
 
+mod dual;
 mod errors;
 mod interp;
 mod marshal;
@@ -91,6 +92,7 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
     m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;
     quat::register(m)?;
+    dual::register(m)?;
     se3::register(m)?;
     so2::register(m)?;
     so3::register(m)?;

@@ -36,6 +36,7 @@
 //! | [`so3`], [`euler`]    | 3D rotations and their conversions                           |
 //! | [`so2`]               | 2D rotations as unit complex numbers                         |
 //! | [`se3`]               | rigid motions of space: a rotation and a translation         |
+//! | [`dual`]              | dual quaternions, the algebra of rigid motions               |
 //! | [`batch`] (`std`)     | the same formulas over slices: SIMD backends and threads     |
 //! | [`interop`]           | `From` conversions for `mint`, `nalgebra` and `glam` (features) |
 //!
@@ -59,6 +60,7 @@ extern crate alloc;
 
 #[cfg(feature = "std")]
 pub mod batch;
+pub mod dual;
 pub mod error;
 pub mod euler;
 pub mod interop;
@@ -70,6 +72,7 @@ pub mod se3;
 pub mod so2;
 pub mod so3;
 
+pub use dual::DualQuaternion;
 pub use error::{Error, Result};
 pub use euler::EulerSeq;
 pub use quaternion::Quaternion;

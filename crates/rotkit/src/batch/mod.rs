@@ -20,6 +20,7 @@
 //! | `special.rs`  | the kernels' own `atan2`, exposed for its accuracy tests       |
 
 pub mod dispatch;
+pub mod dual;
 pub mod interp;
 pub mod quat;
 pub mod se3;
