@@ -93,12 +93,57 @@ pub fn exp_series<L: Lane>(w: V<L>, v: V<L>) -> (Quaternion<L>, V<L>, L::Mask) {
     (s.q, [v[0] + r[0], v[1] + r[1], v[2] + r[2]], s.outside)
 }
 
-/// `B(θ) = (θ − sin θ)/θ³` for `θ² ≥` [`SERIES_BELOW`], through libm's `sin`: for
-/// rotation vectors beyond π, which [`exp_series`] leaves.
-#[inline]
-pub fn v_b_beyond(theta2: f64) -> f64 {
-    let th = Lane::sqrt(theta2);
-    (th - th.sin()) / (th * theta2)
+/// The coefficients of the SO(3) Jacobians, one value at a time, from `θ²`:
+/// `J_l(ω) = V(ω) = I + A [ω]× + B [ω]×²`, `J_r(ω) = I − A [ω]× + B [ω]×²`, and
+/// `J_r(ω)⁻¹ = I + ½ [ω]× + C [ω]×²` (Barfoot, *State Estimation for Robotics*,
+/// §7.1.3). The series below [`SERIES_BELOW`], the closed forms (libm) above.
+/// [`exp_series`] and [`log`] take the same coefficients from a quaternion's half
+/// angles instead (no call); `so3::spline` takes these.
+pub mod jacobian {
+    use super::{horner, Lane, B_SERIES, C_SERIES, SERIES_BELOW};
+    #[cfg(not(feature = "std"))]
+    #[allow(unused_imports)]
+    use num_traits::Float as _;
+
+    /// `A(θ) = (1 − cos θ)/θ²`, as `2 (sin(θ/2)/θ)²` above the series (no cancellation).
+    #[inline]
+    pub fn a(theta2: f64) -> f64 {
+        if theta2 < SERIES_BELOW {
+            horner(theta2, &A_SERIES)
+        } else {
+            let th = Lane::sqrt(theta2);
+            let k = (0.5 * th).sin() / th;
+            2.0 * k * k
+        }
+    }
+
+    /// `B(θ) = (θ − sin θ)/θ³`.
+    #[inline]
+    pub fn b(theta2: f64) -> f64 {
+        if theta2 < SERIES_BELOW {
+            horner(theta2, &B_SERIES)
+        } else {
+            let th = Lane::sqrt(theta2);
+            (th - th.sin()) / (th * theta2)
+        }
+    }
+
+    /// `C(θ) = (1 − (θ/2) cot(θ/2))/θ²` (θ < 2π).
+    #[inline]
+    #[cfg_attr(not(feature = "alloc"), allow(dead_code))] // (the spline's, an `alloc` item)
+    pub fn c(theta2: f64) -> f64 {
+        if theta2 < SERIES_BELOW {
+            horner(theta2, &C_SERIES)
+        } else {
+            let th = Lane::sqrt(theta2);
+            let (s, c) = (0.5 * th).sin_cos();
+            (1.0 - 0.5 * th * c / s) / theta2
+        }
+    }
+
+    /// `A(θ)` as `Σ (−θ²)ᵏ/(2k + 2)!`.
+    const A_SERIES: [f64; 7] =
+        [1.0 / 2.0, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40_320.0, 1.0 / 3_628_800.0, -1.0 / 479_001_600.0, 1.0 / 87_178_291_200.0];
 }
 
 /// The exponential coordinates `(ω, V(ω)⁻¹ t)` of a motion whose rotation `q` is unit

@@ -179,9 +179,7 @@ impl<T: Real> RigidTransform<T> {
             return Err(Error::Overflow { what: "the rotation angle squared" });
         }
         let rotation = UnitQuaternion::<T>::from_rotvec([xi[0], xi[1], xi[2]])?;
-        let th = theta2.sqrt();
-        let k = (0.5 * th).sin() / th;
-        let rest = formulas::v_rest(w, v, 2.0 * k * k, formulas::v_b_beyond(theta2));
+        let rest = formulas::v_rest(w, v, formulas::jacobian::a(theta2), formulas::jacobian::b(theta2));
         Ok(Self::from_parts([v[0] + rest[0], v[1] + rest[1], v[2] + rest[2]].map(T::narrow), rotation))
     }
 

@@ -124,30 +124,20 @@ pub fn squad_at<T: Real>(times: &[T], q: &[UnitQuaternion<T>], s: &[UnitQuaterni
 /// where the closed forms lose digits to cancellation.
 const SMALL: f64 = 1e-2;
 
-/// `ρ̇ = A(ρ) ω`: `A = I + ½[ρ]× + k[ρ]×²`, `k = (1 − (θ/2)cot(θ/2))/θ²` (θ = |ρ|).
+/// `ρ̇ = A(ρ) ω`: `A = J_r(ρ)⁻¹ = I + ½[ρ]× + k[ρ]×²`, `k = (1 − (θ/2)cot(θ/2))/θ²`
+/// (θ = |ρ|; the core's SO(3) Jacobian coefficients, `se3::formulas::jacobian`).
 fn rate_to_rotvec_dot<T: Real>(rho: V<T>, w: V<T>) -> V<T> {
-    let th = dot3(rho, rho).sqrt();
-    let k = if th < T::c(SMALL) {
-        let t2 = th * th;
-        T::c(1.0 / 12.0) + t2 / T::c(720.0) + t2 * t2 / T::c(30240.0)
-    } else {
-        let h = th * T::c(0.5);
-        (T::one() - h / h.tan()) / (th * th)
-    };
+    let k = T::narrow(crate::se3::formulas::jacobian::c(dot3(rho, rho).widen()));
     let c = cross(rho, w);
     let cc = cross(rho, c);
     core::array::from_fn(|i| w[i] + T::c(0.5) * c[i] + k * cc[i])
 }
 
-/// `ω = A(ρ)⁻¹ ρ̇`: `A⁻¹ = I − k₁[ρ]× + k₂[ρ]×²`, `k₁ = (1 − cos θ)/θ²`, `k₂ = (θ − sin θ)/θ³`.
+/// `ω = A(ρ)⁻¹ ρ̇`: `A⁻¹ = J_r(ρ) = I − k₁[ρ]× + k₂[ρ]×²`, `k₁ = (1 − cos θ)/θ²`,
+/// `k₂ = (θ − sin θ)/θ³` (`se3::formulas::jacobian`).
 fn rotvec_dot_to_rate<T: Real>(rho: V<T>, d: V<T>) -> V<T> {
-    let th = dot3(rho, rho).sqrt();
-    let (k1, k2) = if th < T::c(SMALL) {
-        let t2 = th * th;
-        (T::c(0.5) - t2 / T::c(24.0) + t2 * t2 / T::c(720.0), T::c(1.0 / 6.0) - t2 / T::c(120.0) + t2 * t2 / T::c(5040.0))
-    } else {
-        ((T::one() - th.cos()) / (th * th), (th - th.sin()) / (th * th * th))
-    };
+    let t2 = dot3(rho, rho).widen();
+    let (k1, k2) = (T::narrow(crate::se3::formulas::jacobian::a(t2)), T::narrow(crate::se3::formulas::jacobian::b(t2)));
     let c = cross(rho, d);
     let cc = cross(rho, c);
     core::array::from_fn(|i| d[i] - k1 * c[i] + k2 * cc[i])
