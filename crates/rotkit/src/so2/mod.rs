@@ -10,8 +10,11 @@
 //! | `a *= b`   | `a = a * b`                                  |
 //! | `r * p`    | the point `p: [T; 2]` turned counter-clockwise |
 //!
-//! Every method computes in f64 and rounds once to `T`, as the batch kernels do.
+//! Every method computes in f64 and rounds once to `T`, as the batch kernels do. The
+//! complex product is written once, over lanes, in `formulas.rs`, which the rigid
+//! motions of the plane (`se2`) share.
 
+pub(crate) mod formulas;
 pub mod stats;
 use crate::{Error, Real, Result};
 use core::ops::{Mul, MulAssign};
@@ -53,6 +56,12 @@ pub struct UnitComplex<T>(Complex<T>);
 #[inline(always)]
 fn wide<T: Real>(z: Complex<T>) -> Complex<f64> {
     Complex::new(z.re.widen(), z.im.widen())
+}
+
+/// `z` widened, as the `[re, im]` pair of the lane formulas (`formulas.rs`).
+#[inline(always)]
+fn pair<T: Real>(z: Complex<T>) -> [f64; 2] {
+    [z.re.widen(), z.im.widen()]
 }
 
 #[inline(always)]
@@ -170,7 +179,8 @@ impl<T: Real> UnitComplex<T> {
     /// Turns the point `p` (as a complex number) counter-clockwise by this rotation.
     #[inline(always)]
     pub fn rotate(self, p: Complex<T>) -> Complex<T> {
-        narrow(wide(self.0) * wide(p))
+        let [re, im] = formulas::mul(pair(self.0), pair(p));
+        narrow(Complex::new(re, im))
     }
 
     /// Turns the point `[x, y]` (also `r * p`).
@@ -183,7 +193,8 @@ impl<T: Real> UnitComplex<T> {
     /// `self` after `other`: the angles add (also `self * other`).
     #[inline(always)]
     pub fn compose(self, other: Self) -> Self {
-        Self(narrow(wide(self.0) * wide(other.0)))
+        let [re, im] = formulas::mul(pair(self.0), pair(other.0));
+        Self(narrow(Complex::new(re, im)))
     }
 
     /// The inverse rotation, the conjugate.
