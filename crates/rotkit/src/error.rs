@@ -29,7 +29,7 @@ pub enum Error {
         det: f64,
     },
     /// A matrix given as a rigid motion that is not one (its last row is not
-    /// `(0, 0, 0, 1)`).
+    /// `(0, 0, 0, 1)`, or `(0, 0, 1)` in the plane).
     #[error("not a rigid motion: {what}")]
     NotRigid {
         /// What is wrong.

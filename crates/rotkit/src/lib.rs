@@ -35,7 +35,7 @@
 //! | [`quaternion`]        | general quaternion algebra                                   |
 //! | [`so3`], [`euler`]    | 3D rotations and their conversions                           |
 //! | [`so2`]               | 2D rotations as unit complex numbers                         |
-//! | [`se3`]               | rigid motions of space: a rotation and a translation         |
+//! | [`se2`], [`se3`]      | rigid motions of the plane and of space                      |
 //! | [`batch`] (`std`)     | the same formulas over slices: SIMD backends and threads     |
 //! | [`interop`]           | `From` conversions for `mint`, `nalgebra` and `glam` (features) |
 //!
@@ -66,6 +66,7 @@ pub mod lanes;
 pub mod linalg;
 pub mod quaternion;
 pub mod scalar;
+pub mod se2;
 pub mod se3;
 pub mod so2;
 pub mod so3;
@@ -74,6 +75,7 @@ pub use error::{Error, Result};
 pub use euler::EulerSeq;
 pub use quaternion::Quaternion;
 pub use scalar::Real;
+pub use se2::RigidTransform2D;
 pub use se3::RigidTransform;
 pub use so2::UnitComplex;
 pub use so3::UnitQuaternion;

@@ -129,6 +129,22 @@ fn all_ops<T: Real>(n: usize) -> Vec<(String, Vec<u64>)> {
         batch::se3::apply(&pose, &vec3, inverse, &mut o3).unwrap();
         push("se3 apply", o3.as_flattened());
     }
+    // Rigid motions of the plane: rows of 4 (the translation, then the unit complex number).
+    let pose2: Vec<[T; 4]> = z.iter().zip(&vec3).map(|(z, v)| [v[0], v[1], z[0], z[1]]).collect();
+    let pose2_b: Vec<[T; 4]> = pose2.iter().rev().copied().collect();
+    let vec2: Vec<[T; 2]> = vec3.iter().map(|v| [v[2], v[0]]).collect();
+    batch::se2::compose(&pose2, &pose2_b, &mut o4);
+    push("se2 compose", o4.as_flattened());
+    batch::se2::compose(&pose2[..1], &pose2_b, &mut o4);
+    push("se2 compose 1×n", o4.as_flattened());
+    batch::se2::inverse(&pose2, &mut o4);
+    push("se2 inverse", o4.as_flattened());
+    for inverse in [false, true] {
+        batch::se2::apply(&pose2, &vec2, inverse, &mut o2).unwrap();
+        push("se2 apply", o2.as_flattened());
+        batch::se2::apply(&pose2[..1], &vec2, inverse, &mut o2).unwrap();
+        push("se2 apply 1×n", o2.as_flattened());
+    }
     got
 }
 

@@ -16,12 +16,15 @@
 //! | `so3.rs`      | rotations                                                      |
 //! | `quat.rs`     | general quaternions                                            |
 //! | `so2.rs`      | 2D rotations                                                   |
+//! | `se2.rs`      | rigid motions of the plane                                     |
+//! | `se3.rs`      | rigid motions of space                                         |
 //! | `interp.rs`   | means, alignment, reduction, keyframe interpolation            |
 //! | `special.rs`  | the kernels' own `atan2`, exposed for its accuracy tests       |
 
 pub mod dispatch;
 pub mod interp;
 pub mod quat;
+pub mod se2;
 pub mod se3;
 pub mod so2;
 pub mod so3;
