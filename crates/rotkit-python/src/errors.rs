@@ -225,9 +225,11 @@ pub fn value_error(arg: &str, index: Option<usize>, e: Error) -> PyErr {
         (Error::NotARotation { .. }, None) => {
             format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix: {}", message(&e))
         }
-        (Error::NotRigid { .. }, i) => {
+        (Error::NotRigid { what }, i) => {
             let i = i.map(|i| format!(" {i}")).unwrap_or_default();
-            format!("Expected last row of transformation matrix{i} to be exactly [0, 0, 0, 1]: {}", message(&e))
+            // The plane's 3x3 matrices (rotkit::RigidTransform2D), else space's 4x4.
+            let row = if *what == "the last row of the matrix is not exactly (0, 0, 1)" { "[0, 0, 1]" } else { "[0, 0, 0, 1]" };
+            format!("Expected last row of transformation matrix{i} to be exactly {row}: {}", message(&e))
         }
         _ => message(&e),
     };

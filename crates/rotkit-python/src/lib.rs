@@ -12,6 +12,7 @@ mod errors;
 mod interp;
 mod marshal;
 mod quat;
+mod se2;
 mod se3;
 mod so2;
 mod so3;
@@ -91,6 +92,7 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PAR_MIN", rotkit::batch::PAR_MIN)?;
     m.add_function(wrap_pyfunction!(marshal::copy_floor, m)?)?;
     quat::register(m)?;
+    se2::register(m)?;
     se3::register(m)?;
     so2::register(m)?;
     so3::register(m)?;
