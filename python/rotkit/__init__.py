@@ -1,8 +1,8 @@
 """rotkit: rotations for robotics.
 
 Unit complex numbers for 2D (:class:`Rotation2D`), quaternions for 3D
-(:class:`Quaternion`, :class:`Rotation`), rigid motions (:class:`RigidTransform`),
-with a Rust core and a NumPy API.
+(:class:`Quaternion`, :class:`Rotation`), rigid motions (:class:`RigidTransform2D`,
+:class:`RigidTransform`), with a Rust core and a NumPy API.
 
 Conventions (see docs/conventions.md): Hamilton product (``ij = k``); active
 rotations; ``Quaternion`` is ``w, x, y, z``; ``Rotation.from_quat``/``as_quat``
@@ -28,6 +28,7 @@ from .exceptions import (
 )
 from .quaternion import Quaternion
 from .rigid import RigidTransform
+from .rigid2d import RigidTransform2D
 from .rotation import Rotation
 from .so2 import Rotation2D, complex_matrix
 
@@ -39,6 +40,7 @@ __all__ = [
     "OutOfRangeError",
     "Quaternion",
     "RigidTransform",
+    "RigidTransform2D",
     "Rotation",
     "Rotation2D",
     "RotationSpline",

@@ -195,10 +195,11 @@ def align_vectors(a, b, weights=None, return_sensitivity: bool = False):
 # ---------------------------------------------------------------------------- 2D
 
 
-def mean_2d(z: np.ndarray, weights=None) -> np.ndarray:
-    """The weighted circular (chordal L2) mean of all the unit complex numbers ``z``
-    (``(..., 2)`` rows), as one ``(2,)`` row."""
-    return _group_mean(z, 2, weights, None, _rk.so2_mean)
+def mean_2d(z: np.ndarray, weights=None, axis=None) -> np.ndarray:
+    """The weighted circular (chordal L2) mean of the unit complex numbers ``z``
+    (``(..., 2)`` rows) over ``axis`` of their batch (default: all of them, one
+    ``(2,)`` row), as rows of the kept axes."""
+    return _group_mean(z, 2, weights, axis, _rk.so2_mean)
 
 
 def align_vectors_2d(a, b, weights=None):
