@@ -39,7 +39,7 @@ def _arr(r):
         return r.as_quat()
     if isinstance(r, Q):
         return r.wxyz
-    if isinstance(r, R2):
+    if isinstance(r, (R2, rk.RigidTransform, rk.RigidTransform2D)):
         return r.as_matrix()
     return np.asarray(r)
 
@@ -327,6 +327,52 @@ case("RigidTransform.identity", "out-of-range count", lambda: T.identity(-1), []
 case("RigidTransform.random", "out-of-range scale", lambda: T.random(translation_scale=-1.0), [], OR, "translation_scale")
 case("RigidTransform.__getitem__", "single value", lambda: T.identity()[0], [], TE, "Single transform")
 
+# ------------------------------------------------------------ RigidTransform2D
+T2 = rk.RigidTransform2D
+E3 = np.eye(3)
+for name, fn, k, arg in [
+    ("RigidTransform2D.from_matrix", T2.from_matrix, 9, "matrix"),
+    ("RigidTransform2D.from_exp_coords", T2.from_exp_coords, 3, "exp_coords"),
+    ("RigidTransform2D.from_translation", T2.from_translation, 2, "translation"),
+]:
+    good = {9: E3, 3: np.zeros(3), 2: np.zeros(2)}[k]
+    shape = good.shape
+    case(name, "wrong type", lambda fn=fn: fn("abc"), [], TE, arg)
+    case(name, "wrong shape", lambda a, fn=fn: fn(a), [np.ones(5)], SH, arg)
+    case(name, "empty batch", lambda a, fn=fn: fn(a), [np.zeros((0,) + shape)], Valid("empty", lambda r: len(r) == 0))
+    a = np.array([good, good]).astype(float)
+    a.reshape(2, -1)[1, 0] = NAN
+    case(name, "NaN or inf", lambda a, fn=fn: fn(a), [a], NF, rf"{arg}.*(?i:non-finite|nan|inf|finite)")
+    case(name, "wrong dtype (complex)", lambda a, fn=fn: fn(a), [good.astype(np.complex128)], TE, arg)
+    case(name, "int dtype (valid)", lambda a, fn=fn: fn(a), [good.astype(np.int64)], Valid("float64 motion", lambda r: r.as_matrix().dtype == np.float64))
+bad_row3 = E3.copy()
+bad_row3[2, 0] = 1.0
+case("RigidTransform2D.from_matrix", "last row not (0, 0, 1)", lambda a: T2.from_matrix(a), [np.array([E3, bad_row3])], NR, r"matrix\[1\].*last row.*\[0, 0, 1\]")
+case("RigidTransform2D.from_matrix", "reflection", lambda a: T2.from_matrix(a), [np.diag([1.0, -1, 1])], NR, r"matrix.*determinant")
+case("RigidTransform2D.from_matrix", "not orthogonal", lambda a: T2.from_matrix(a), [np.diag([2.0, 2, 1])], NR, r"matrix.*not orthogonal")
+case("RigidTransform2D.from_components", "wrong type", lambda: T2.from_components([0.0, 0], R.identity()), [], TE, "rotation")
+case("RigidTransform2D.from_components", "shapes do not broadcast", lambda: T2.from_components(np.zeros((2, 2)), R2.identity(3)), [], SH, "broadcast")
+case("RigidTransform2D.from_rotation", "wrong type", lambda: T2.from_rotation(np.eye(2)), [], TE, "rotation")
+case("RigidTransform2D.apply", "NaN or inf", lambda: T2.identity(2).apply([[0.0, 0], [INF, 0]]), [], NF, r"points\[1\]")
+case("RigidTransform2D.apply", "wrong shape", lambda: T2.identity().apply([1.0, 2, 3]), [], SH, "points")
+case("RigidTransform2D.apply", "wrong dtype (complex)", lambda: T2.identity().apply(1 + 2j), [], TE, "points")
+case("RigidTransform2D.apply", "shapes do not broadcast", lambda: T2.identity(2).apply(np.zeros((3, 2))), [], SH, "broadcast")
+case("RigidTransform2D.apply", "overflow", lambda: T2.from_translation([1e308, 0]).apply([1e308, 0]), [], NF, "^points: .*moved point")
+case("RigidTransform2D.apply", "empty batch", lambda v: T2.identity().apply(v), [np.zeros((0, 2))], empty((0, 2)))
+case("RigidTransform2D.__mul__", "shapes do not broadcast", lambda: T2.identity(2) * T2.identity(3), [], SH, "broadcast")
+case("RigidTransform2D.__mul__", "wrong type", lambda: T2.identity() * T.identity(), [], TE, "unsupported")
+case("RigidTransform2D.__pow__", "NaN or inf", lambda: T2.identity() ** INF, [], NF, "n")
+case("RigidTransform2D.__pow__", "overflow", lambda: T2.from_translation([1e300, 0]) ** 1e10, [], NF, "^n: .*power")
+case("RigidTransform2D.mean", "negative weights", lambda: T2.identity(2).mean(weights=[1.0, -1]), [], OR, "weights")
+case("RigidTransform2D.mean", "wrong shape", lambda: T2.identity(2).mean(weights=[1.0, 1, 1]), [], SH, "weights")
+case("RigidTransform2D.mean", "empty batch", lambda: T2.identity(0).mean(), [], SH, "empty")
+case("RigidTransform2D.mean", "not unique", lambda: T2.from_rotation(R2.from_angle([0.0, np.pi])).mean(), [], NU, "not unique")
+case("RigidTransform2D.identity", "out-of-range count", lambda: T2.identity(-1), [], OR, "num")
+case("RigidTransform2D.identity", "wrong type", lambda: T2.identity("3"), [], TE, "num")
+case("RigidTransform2D.random", "out-of-range scale", lambda: T2.random(translation_scale=-1.0), [], OR, "translation_scale")
+case("RigidTransform2D.__getitem__", "single value", lambda: T2.identity()[0], [], TE, "Single transform")
+case("RigidTransform2D.concatenate", "wrong type", lambda: T2.concatenate([T2.identity(), R2.identity()]), [], TE, "RigidTransform2D")
+
 # ------------------------------------------------------------ set_num_threads
 
 
@@ -425,6 +471,14 @@ SINGLE_AND_BATCH = [
      lambda: rk.RigidTransform.from_exp_coords([[0.0] * 6, [0.0, NAN, 0, 0, 0, 0]]), "exp_coords", NF),
     ("RigidTransform.apply", lambda: rk.RigidTransform.identity().apply([NAN, 0, 0]),
      lambda: rk.RigidTransform.identity().apply([[0.0, 0, 0], [NAN, 0, 0]]), "vector", NF),
+    ("RigidTransform2D.from_matrix", lambda: rk.RigidTransform2D.from_matrix(np.diag([1.0, 1, 2])),
+     lambda: rk.RigidTransform2D.from_matrix([np.eye(3), np.diag([1.0, 1, 2])]), "matrix", NR),
+    ("RigidTransform2D.from_exp_coords", lambda: rk.RigidTransform2D.from_exp_coords([0.0, NAN, 0]),
+     lambda: rk.RigidTransform2D.from_exp_coords([[0.0] * 3, [0.0, NAN, 0]]), "exp_coords", NF),
+    ("RigidTransform2D.apply", lambda: rk.RigidTransform2D.identity(2).apply([NAN, 0]),
+     lambda: rk.RigidTransform2D.identity().apply([[0.0, 0], [NAN, 0]]), "points", NF),
+    ("RigidTransform2D.__pow__", lambda: rk.RigidTransform2D.from_translation([1e300, 0]) ** 1e10,
+     lambda: rk.RigidTransform2D.from_translation([[0.0, 0], [1e300, 0]]) ** 1e10, "n", NF),
 ]
 
 
