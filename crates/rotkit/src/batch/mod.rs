@@ -16,6 +16,8 @@
 //! | `so3.rs`      | rotations                                                      |
 //! | `quat.rs`     | general quaternions                                            |
 //! | `so2.rs`      | 2D rotations                                                   |
+//! | `se2.rs`      | rigid motions of the plane                                     |
+//! | `se3.rs`      | rigid motions of space                                         |
 //! | `interp.rs`   | means, alignment, reduction, keyframe interpolation            |
 //! | `special.rs`  | the kernels' own `atan2`, exposed for its accuracy tests       |
 
@@ -23,6 +25,7 @@ pub mod dispatch;
 pub mod dual;
 pub mod interp;
 pub mod quat;
+pub mod se2;
 pub mod se3;
 pub mod so2;
 pub mod so3;
