@@ -293,3 +293,23 @@ fn batch_errors_name_the_first_bad_row() {
     let mut o = vec![[0.0; 4]; 4];
     assert!(matches!(se2::powf(&[id], &s, &mut o), Err((2, Error::NonFinite { .. }))));
 }
+
+#[test]
+fn chains_of_products_stay_unit() {
+    // r = r * s * r doubles the norm's error each step without renormalization
+    // (3.5e29 after 60 steps before so2::formulas::compose took its Newton factor).
+    let s = UnitComplex::<f64>::from_angle(0.3);
+    let mut r = UnitComplex::<f64>::from_angle(1.1);
+    for _ in 0..100 {
+        r = r * s * r;
+    }
+    let z = r.complex();
+    assert!(((z.re * z.re + z.im * z.im) - 1.0).abs() < 1e-15, "{z:?}");
+    let t = RigidTransform2D::from_parts([1.0, 2.0], UnitComplex::<f64>::from_angle(0.7));
+    let mut c = t;
+    for _ in 0..100 {
+        c = c * t * c;
+    }
+    let z = c.rotation().complex();
+    assert!(((z.re * z.re + z.im * z.im) - 1.0).abs() < 1e-15);
+}

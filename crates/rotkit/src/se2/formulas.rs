@@ -23,7 +23,7 @@ use num_traits::Float as _;
 #[inline(always)]
 pub fn compose<L: Lane>(z1: C<L>, t1: C<L>, z2: C<L>, t2: C<L>) -> (C<L>, C<L>) {
     let r = mul(z1, t2);
-    (mul(z1, z2), [r[0] + t1[0], r[1] + t1[1]])
+    (crate::so2::formulas::compose(z1, z2), [r[0] + t1[0], r[1] + t1[1]])
 }
 
 /// `(z, t)⁻¹ = (z̄, −z̄ t)`.

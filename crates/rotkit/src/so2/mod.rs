@@ -190,10 +190,14 @@ impl<T: Real> UnitComplex<T> {
         [r.re, r.im]
     }
 
-    /// `self` after `other`: the angles add (also `self * other`).
+    /// `self` after `other`: the angles add (also `self * other`), renormalized to first
+    /// order (`so2::formulas::compose`), so chains of products stay unit.
     #[inline(always)]
     pub fn compose(self, other: Self) -> Self {
-        let [re, im] = formulas::mul(pair(self.0), pair(other.0));
+        let [re, im] = crate::lanes::fused(
+            #[inline(always)]
+            || formulas::compose(pair(self.0), pair(other.0)),
+        );
         Self(narrow(Complex::new(re, im)))
     }
 
