@@ -212,3 +212,39 @@ def test_help_at_every_level_has_an_example(cmd):
     rc, out, _ = run(*cmd, "--help")
     assert rc == 0
     assert "example" in out and "rotkit " in out.split("example", 1)[1]
+
+
+# ------------------------------------------------------------------ transform (rigid motions)
+H = 0.5**0.5  # cos 45° = sin 45°: the quaternion (0, 0, H, H) (xyzw) is a quarter turn about z
+
+
+def test_transform_moves_points_by_a_pose():
+    # A translation (1, 2, 3): (1, 1, 1) -> (2, 3, 4).
+    assert nums(ok("transform", "1,2,3,0,0,0,1", "--apply", "1,1,1")) == [2, 3, 4]
+    # A quarter turn about z, then (1, 0, 0): (1, 0, 0) -> (0, 1, 0) -> (1, 1, 0).
+    np.testing.assert_allclose(nums(ok("transform", f"1,0,0,0,0,{H},{H}", "--apply", "1,0,0")), [1, 1, 0], atol=1e-9)
+
+
+def test_transform_chains_compose_left_to_right_and_invert():
+    # A * B with A = translate x, B = quarter turn: the matrix [[R, (1,0,0)], [0, 1]].
+    m = np.array(nums(ok("transform", "1,0,0,0,0,0,1", f"0,0,0,0,0,{H},{H}").replace("[", " ").replace("]", " "))).reshape(4, 4)
+    np.testing.assert_allclose(m, [[0, -1, 0, 1], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], atol=1e-9)
+    # The inverse of (quarter turn, then x): R^T (p - t); the origin goes to R^T (-1, 0, 0) = (0, 1, 0).
+    inv = nums(ok("transform", f"1,0,0,0,0,{H},{H}", "--invert", "--to", "pose7"))
+    np.testing.assert_allclose(inv[:3], [0, 1, 0], atol=1e-9)
+
+
+def test_transform_converts_exp_coords_and_dual_quaternions():
+    # A half turn about z with 2 along the axis: a screw, the translation (0, 0, 2).
+    p = nums(ok("transform", "--from", "exp", "--to", "pose7", f"0,0,{np.pi},0,0,2"))
+    np.testing.assert_allclose(p, [0, 0, 2, 0, 0, 1, 0], atol=1e-9)
+    # The translation (2, 0, 0) as a dual quaternion: 1 + ε(0 + 1i + 0j + 0k).
+    d = json.loads(ok("transform", "2,0,0,0,0,0,1", "--to", "dualquat", "--format", "json"))["dualquat"]
+    np.testing.assert_allclose(d, [1, 0, 0, 0, 0, 1, 0, 0], atol=1e-15)
+
+
+def test_transform_bad_input_is_a_clear_error():
+    rc, _, err = run("transform", "1,2")
+    assert rc == 2 and "pose7" in err
+    rc, _, err = run("transform", "--from", "matrix", ",".join(["1"] * 16))
+    assert rc != 0 and "last row" in err

@@ -8,7 +8,7 @@ stderr, never a traceback.
 The subcommands are listed in COMMANDS, in the order ``--help`` shows them; each
 is a function of the parsed arguments and a function adding its arguments, kept
 by group in ``algebra.py`` (quaternions), ``rotations.py`` (3D), ``plane.py``
-(2D), ``tour.py`` and ``figures.py`` (``plot``). Shared pieces: ``_options.py``
+(2D), ``transform.py`` (rigid motions), ``tour.py`` and ``figures.py`` (``plot``). Shared pieces: ``_options.py``
 (the parser and the common options), ``_rotations.py`` (rotations as text),
 ``_parse.py`` (reading values) and ``_format.py`` (printing them).
 """
@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from typing import NamedTuple
 
 from .. import __version__
-from . import _parse, algebra, figures, plane, rotations, tour
+from . import _parse, algebra, figures, plane, rotations, tour, transform
 from ._options import _Parser, _UsageError
 from ._parse import ParseError
 from ._rotations import _KINDS
@@ -77,6 +77,13 @@ COMMANDS: dict[str, Command] = {
         "compose a chain of rotations A B C = A*B*C (C acts first), each KIND:VALUES",
         "rotkit compose --degrees y:35 z:100      # the notes' section 11 example 2\n"
         "  links: x:A y:A z:A  axis-angle:X,Y,Z,A  euler:SEQ:A,B,C  quat:Q  rotvec:V  matrix:M  mrp:P",
+    ),
+    "transform": Command(
+        transform.cmd_transform, transform.transform_arguments,
+        "rigid motions: compose a chain, invert, move points, convert matrix/exp/dualquat/pose7",
+        "rotkit transform 1,2,3,0,0,0,1 --apply 1,1,1          # 2, 3, 4\n"
+        "  rotkit transform --from exp --to pose7 0,0,3.14159265,0,0,2   # a half turn and 2 along z\n"
+        "  rotkit transform 1,0,0,0,0,0.7071068,0.7071068 --invert --to pose7",
     ),
     "tour": Command(tour.cmd_tour, tour.tour_arguments,
                     "walk through the notes section by section, computing every example live", "rotkit tour --section 9"),
