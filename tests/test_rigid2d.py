@@ -359,7 +359,7 @@ def test_identity_random_and_concatenate():
 
 def test_approx_equal():
     a = P2.from_components([1.0, 2.0], rk.Rotation2D.from_angle(0.5))
-    assert a.approx_equal(a) and type(a.approx_equal(a)) is np.bool_
+    assert a.approx_equal(a).shape == (1,) and a.approx_equal(a).all()  # (1,) for two singles, as RigidTransform and scipy
     b = P2.from_components([[1.0, 2.0 + 1e-9], [1.0, 2.1], [1.0, 2.0]], rk.Rotation2D.from_angle([0.5, 0.5, 0.5 + 1e-6]))
     np.testing.assert_array_equal(a.approx_equal(b), [True, False, False])
     np.testing.assert_array_equal(a.approx_equal(b, atol=1e-5), [True, False, True])

@@ -536,7 +536,7 @@ class RigidTransform2D:
         """
         return self._pose.shape[:-1]
 
-    def approx_equal(self, other: "RigidTransform2D", atol=None, degrees: bool = False) -> "np.ndarray | np.bool_":
+    def approx_equal(self, other: "RigidTransform2D", atol=None, degrees: bool = False) -> np.ndarray:
         """Whether the motions are within `atol` of `other`, in rotation and translation.
 
         True where the angle between the rotations is at most `atol` (radians, or
@@ -554,8 +554,9 @@ class RigidTransform2D:
 
         Returns
         -------
-        bool or ndarray of bool
-            A NumPy bool for two single motions, else of the broadcast shape.
+        ndarray of bool
+            Of the broadcast shape, ``(1,)`` for two single motions (scipy's
+            ``Rotation.approx_equal`` habit, as :meth:`RigidTransform.approx_equal`).
 
         Raises
         ------
@@ -579,7 +580,7 @@ class RigidTransform2D:
         if a.ndim == 1 and b.ndim == 1 and a.dtype is b.dtype:  # one each: no wrapping, no norm over arrays
             angle = _rk.so2_angle_to(a[2:], b[2:])[0]
             xa, ya, xb, yb = a[0], a[1], b[0], b[1]
-            return np.bool_(angle <= rtol and _hypot(float(xa) - float(xb), float(ya) - float(yb)) <= tol)
+            return np.array([angle <= rtol and _hypot(float(xa) - float(xb), float(ya) - float(yb)) <= tol])
         angle = self.rotation.angle_to(other.rotation)
         d = np.linalg.norm(a[..., :2].astype(np.float64) - b[..., :2], axis=-1)
         return (angle <= rtol) & (d <= tol)

@@ -160,7 +160,11 @@ impl<T: Real> RigidTransform<T> {
     /// [`Error::NonFinite`] for a NaN or infinite coordinate; [`Error::Overflow`] when
     /// `|ω|²` overflows.
     pub fn exp(xi: [T; 6]) -> Result<Self> {
-        let x = xi.map(T::widen);
+        Self::exp_wide(xi.map(T::widen))
+    }
+
+    /// [`exp`](Self::exp) of coordinates already in f64 (rounded to `T` once, at the end).
+    fn exp_wide(x: [f64; 6]) -> Result<Self> {
         if !x.iter().all(|c| c.is_finite()) {
             return Err(Error::NonFinite { what: "exponential coordinates" });
         }
@@ -178,34 +182,48 @@ impl<T: Real> RigidTransform<T> {
         if !theta2.is_finite() {
             return Err(Error::Overflow { what: "the rotation angle squared" });
         }
-        let rotation = UnitQuaternion::<T>::from_rotvec([xi[0], xi[1], xi[2]])?;
+        let q = crate::lanes::fused(
+            #[inline(always)]
+            || crate::so3::rotvec::from_rotvec_f64(w),
+        );
         let rest = formulas::v_rest(w, v, formulas::jacobian::a(theta2), formulas::jacobian::b(theta2));
-        Ok(Self::from_parts([v[0] + rest[0], v[1] + rest[1], v[2] + rest[2]].map(T::narrow), rotation))
+        let t = [v[0] + rest[0], v[1] + rest[1], v[2] + rest[2]];
+        Ok(Self::from_parts(t.map(T::narrow), UnitQuaternion::new_unchecked(Quaternion::narrowed(q))))
     }
 
     /// The exponential coordinates `(ω, v)` with `|ω| ≤ π`: `ω` the rotation vector and
     /// `v = V(ω)⁻¹ t`, `V(ω)⁻¹ = I − ½[ω]× + C [ω]×²`,
     /// `C = (1 − (θ/2) cot(θ/2))/θ²` (its series near 0).
     pub fn log(self) -> [T; 6] {
+        self.log_wide().map(T::narrow)
+    }
+
+    /// [`log`](Self::log) before its rounding to `T`.
+    fn log_wide(self) -> [f64; 6] {
         let q = crate::so3::formulas::read_stored::<T, f64>(self.rotation.quaternion().wide());
         let (w, v) = crate::lanes::fused(
             #[inline(always)]
             || formulas::log::<f64>(q, self.translation.map(T::widen)),
         );
-        [w[0], w[1], w[2], v[0], v[1], v[2]].map(T::narrow)
+        [w[0], w[1], w[2], v[0], v[1], v[2]]
     }
 
     /// `exp(s log(self))`: the motion along the same screw, `s` times as far (`s = −1`
-    /// is the inverse).
+    /// is the inverse), computed in f64 and rounded once.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a NaN or infinite `s`.
+    /// [`Error::NonFinite`] for a NaN or infinite `s`; [`Error::Overflow`] when `s log`
+    /// overflows.
     pub fn powf(self, s: T) -> Result<Self> {
         if !s.is_finite() {
             return Err(Error::NonFinite { what: "exponent" });
         }
         let s = s.widen();
-        Self::exp(self.log().map(|c| T::narrow(c.widen() * s)))
+        let x = self.log_wide().map(|c| c * s);
+        if !x.iter().all(|c| c.is_finite()) {
+            return Err(Error::Overflow { what: "the power" });
+        }
+        Self::exp_wide(x)
     }
 
     /// The unit dual quaternion `r + ε d` of the motion: `r = q` with `w ≥ 0` (the
