@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
+from scipy.spatial.transform import RigidTransform as ST
 from scipy.spatial.transform import Rotation as S
 
 import rotkit as rk
@@ -83,6 +84,12 @@ def inputs(n: int, dtype, seed: int = 5) -> dict:
     d = dict(q1=q1, q2=q2, v=v, e=e, ezyz=ezyz, t=t, v0=v[:1].copy())
     d["m"] = S.from_quat(q1).as_matrix().astype(dtype)
     d["rv"] = S.from_quat(q1).as_rotvec().astype(dtype)
+    # Rigid motions (drawn last, so the inputs above do not change): translations, and
+    # the same motions as 4x4 matrices and exponential coordinates (scipy's, as the inputs).
+    d["tr"] = (rng.standard_normal((max(n, 1), 3)) * 2).astype(dtype)
+    st = ST.from_components(d["tr"].astype(np.float64), S.from_quat(q1.astype(np.float64)))
+    d["tm"] = st.as_matrix().astype(dtype)
+    d["xi"] = st.as_exp_coords().astype(dtype)
     if n == 1:
         d = {k: (x[0] if k not in ("t",) else x[0].item()) for k, x in d.items()}
     return d
@@ -374,6 +381,49 @@ def cases() -> list[Case]:
         c.impls["pyquaternion"] = lambda d: ((lambda a=pq.Quaternion(wxyz(d["q1"]) * 2): a.conjugate), lambda r: r.elements)
     if t3d:
         c.impls["transforms3d"] = lambda d: ((lambda a=wxyz(d["q1"]) * 2: t3q.qconjugate(a)), lambda x: x)
+    C.append(c)
+
+    # rigid motions (scipy's RigidTransform is the only peer) ------------------------------
+    def rt(d, q="q1"):
+        return rk.RigidTransform.from_components(d["tr"], rk.Rotation.from_quat(d[q]))
+
+    def st_(d, q="q1"):
+        return ST.from_components(d["tr"], S.from_quat(d[q]))
+
+    def tr2(d):  # the second motion: translated the other way
+        return {**d, "tr": -d["tr"][::-1] if np.ndim(d["tr"]) > 1 else -d["tr"]}
+
+    c = Case("RigidTransform *", "mat", (14, 7), lambda d: (st_(d) * st_(tr2(d), "q2")).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d), b=rt(tr2(d), "q2"): a * b), lambda r: r.as_matrix())
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d), b=st_(tr2(d), "q2"): a * b), lambda r: r.as_matrix())
+    C.append(c)
+    c = Case("RigidTransform inv", "mat", (7, 7), lambda d: st_(d).inv().as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d): a.inv()), lambda r: r.as_matrix())
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d): a.inv()), lambda r: r.as_matrix())
+    C.append(c)
+    c = Case("RigidTransform apply", "vec", (10, 3), lambda d: st_(d).apply(d["v"]))
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d), v=d["v"]: a.apply(v)), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d), v=d["v"]: a.apply(v)), lambda x: x)
+    C.append(c)
+    c = Case("RigidTransform as_matrix", "mat", (7, 16), lambda d: st_(d).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d): a.as_matrix()), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d): a.as_matrix()), lambda x: x)
+    C.append(c)
+    c = Case("RigidTransform from_matrix", "mat", None, lambda d: ST.from_matrix(d["tm"]).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda m=d["tm"]: rk.RigidTransform.from_matrix(m)), lambda r: r.as_matrix())
+    c.impls["scipy"] = lambda d: ((lambda m=d["tm"]: ST.from_matrix(m)), lambda r: r.as_matrix())
+    C.append(c)
+    c = Case("RigidTransform as_exp_coords", "vec", None, lambda d: st_(d).as_exp_coords())
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d): a.as_exp_coords()), lambda x: x)
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d): a.as_exp_coords()), lambda x: x)
+    C.append(c)
+    c = Case("RigidTransform from_exp_coords", "mat", None, lambda d: ST.from_exp_coords(d["xi"]).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda x=d["xi"]: rk.RigidTransform.from_exp_coords(x)), lambda r: r.as_matrix())
+    c.impls["scipy"] = lambda d: ((lambda x=d["xi"]: ST.from_exp_coords(x)), lambda r: r.as_matrix())
+    C.append(c)
+    c = Case("RigidTransform ** 0.5", "mat", None, lambda d: (st_(d) ** 0.5).as_matrix())
+    c.impls["rotkit"] = lambda d: ((lambda a=rt(d): a**0.5), lambda r: r.as_matrix())
+    c.impls["scipy"] = lambda d: ((lambda a=st_(d): a**0.5), lambda r: r.as_matrix())
     C.append(c)
 
     return C

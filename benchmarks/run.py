@@ -178,8 +178,8 @@ def f32_section(min_time, repeat) -> list[str]:
     lines = ["| op | float64 ns/elem | float32 ns/elem | f64 / f32 | ≥ 1.5× |", "|---|---|---|---|---|"]
     out = {}
     for dt in (np.float64, np.float32):
-        out[dt] = run_cases(BIG, dt, min_time, repeat, only={"compose R1*R2", "apply N×N"})
-    for name in ("compose R1*R2", "apply N×N"):
+        out[dt] = run_cases(BIG, dt, min_time, repeat, only={"compose R1*R2", "apply N×N", "RigidTransform *"})
+    for name in ("compose R1*R2", "apply N×N", "RigidTransform *"):
         t64, t32 = out[np.float64][name, "rotkit"], out[np.float32][name, "rotkit"]
         if isinstance(t64, str) or isinstance(t32, str):
             lines.append(f"| {name} | {t64} | {t32} | |")
@@ -325,14 +325,24 @@ def rss_section(n=10**7) -> list[str]:
 
 
 # ------------------------------------------------------------------------------ targets
+# Issue 18's N = 10⁶ float64 targets against scipy (apply and inv: the floor section).
+RIGID_TARGETS = {"RigidTransform *": 100, "RigidTransform as_exp_coords": 30, "RigidTransform from_exp_coords": 30}
+
+
 def targets(results: dict) -> list[str]:
-    """Issue 5's targets, judged on this run's numbers."""
+    """Issue 5's and issue 18's targets, judged on this run's numbers."""
     out = []
     big, one = results.get(BIG, {}), results.get(1, {})
+    for name, want in RIGID_TARGETS.items():
+        t, s = big.get((name, "rotkit")), big.get((name, "scipy"))
+        if t is None or s is None or isinstance(t, str) or isinstance(s, str):
+            continue
+        r = s.median / t.median
+        out.append(f"- N = 10⁶ {name}: {r:.1f}× scipy ({'met' if r >= want else 'NOT met'} {want}×, issue 18)")
     for case in peers.cases():
         t = big.get((case.name, "rotkit"))
-        if t is None or isinstance(t, str):
-            continue
+        if t is None or isinstance(t, str) or case.name.startswith("RigidTransform"):
+            continue  # (issue 5's targets are the rotations'; the rigid motions' are above)
         s = big.get((case.name, "scipy"))
         peer_ts = {lib: big[case.name, lib] for lib in PEERS[1:]
                    if lib not in case.views and not isinstance(big.get((case.name, lib), "x"), str)}
@@ -352,7 +362,8 @@ def targets(results: dict) -> list[str]:
         t = one.get((case.name, "rotkit"))
         if t is None or isinstance(t, str):
             continue
-        limit = 0.5 if case.name in ("compose R1*R2", "inv") else (1.0 if case.name.startswith("Quaternion") else 1.5)
+        fast = ("compose R1*R2", "inv", "RigidTransform *", "RigidTransform inv")
+        limit = 0.5 if case.name in fast else (1.0 if case.name.startswith("Quaternion") else 1.5)
         us = t.median * 1e6
         msg = f"- N = 1 {case.name}: {us:.2f} µs ({'met' if us <= limit else 'NOT met'} ≤ {limit} µs)"
         s = one.get((case.name, "scipy"))
@@ -479,7 +490,7 @@ def main(argv=None) -> int:
         "",
         *rss,
         "",
-        "## Issue 5's targets on this run",
+        "## Issue 5's and issue 18's targets on this run",
         "",
         *tg,
         "",
