@@ -154,7 +154,8 @@ impl<T: Real> UnitComplex<T> {
 
 /// # Conversion
 impl<T: Real> UnitComplex<T> {
-    /// The angle in (−π, π].
+    /// The angle in [−π, π], `atan2(im, re)`: a half turn is π, or −π when stored as
+    /// `−1 − 0i` (a negative zero imaginary part, as C's `atan2` treats it).
     #[inline(always)]
     pub fn angle(self) -> T {
         let z = wide(self.0);
