@@ -37,6 +37,7 @@ import numpy as np
 from . import _rotkit as _rk
 from ._arrays import as_real, broadcast_pair, check_finite, flat
 from ._interp import _query
+from ._motion import MotionRows
 from .exceptions import OutOfRangeError, RotkitError, ShapeError
 from .rotation import Rotation, _batch_shape, _broadcast, _from_scipy
 
@@ -75,7 +76,7 @@ def _rigid_from_scipy(other) -> "RigidTransform | None":
     return None
 
 
-class RigidTransform:
+class RigidTransform(MotionRows):
     """Rigid motions of space: a rotation, then a translation.
 
     A ``RigidTransform`` is one motion (``single`` is True, ``shape == ()``) or an
@@ -133,6 +134,11 @@ class RigidTransform:
     # matrix given with normalize=False (what as_matrix returns), else None.
     _pose: np.ndarray
     _raw: np.ndarray | None = None
+    _ROW = 7  # numbers per motion in `_pose` (MotionRows)
+
+    @staticmethod
+    def _from_rows(rows: np.ndarray):
+        return _wrap(rows)
 
     def __init__(self, matrix, normalize: bool = True, copy: bool = True):
         m = as_real(matrix, "matrix")
@@ -682,30 +688,6 @@ class RigidTransform:
         # scipy's storage attribute (its own tests read it): the matrices, computed.
         return self.as_matrix()
 
-    @property
-    def single(self) -> bool:
-        """Whether this is one motion rather than an array of them.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> rk.RigidTransform.identity().single, rk.RigidTransform.identity(1).single
-        (True, False)
-        """
-        return self._pose.ndim == 1
-
-    @property
-    def shape(self) -> tuple[int, ...]:
-        """The batch shape, ``()`` for a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> rk.RigidTransform.identity(shape=(2, 3)).shape
-        (2, 3)
-        """
-        return self._pose.shape[:-1]
-
     def magnitude(self) -> np.ndarray:
         """The rotation angle of each motion, in radians, in [0, π].
 
@@ -1011,63 +993,6 @@ class RigidTransform:
 
     # ------------------------------------------------------------------ container
 
-    def __len__(self) -> int:
-        """The length of the first batch axis.
-
-        Returns
-        -------
-        int
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> len(rk.RigidTransform.identity(4))
-        4
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform has no len")
-        return self._pose.shape[0]
-
-    def __getitem__(self, indexer) -> "RigidTransform":
-        """The motions at an index, slice or mask of the batch axes (a copy).
-
-        Parameters
-        ----------
-        indexer : int, slice, array_like of int or bool, or tuple of them
-            Indices into the batch axes, as for a NumPy array of the batch shape.
-
-        Returns
-        -------
-        RigidTransform
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> tf = rk.RigidTransform.from_translation([[0, 0, 0], [1, 0, 0], [2, 0, 0]])
-        >>> tf[1:].translation
-        array([[1., 0., 0.],
-               [2., 0., 0.]])
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform is not subscriptable.")
-        if isinstance(indexer, tuple):
-            indexer = indexer + (slice(None),)
-        p = self._pose[indexer]
-        if p.ndim == 0 or p.shape[-1] != 7:
-            raise IndexError(f"index {indexer!r} does not select whole transforms")
-        t = _wrap(np.array(p, copy=True, order="C"))
-        return t
-
     def __setitem__(self, indexer, value: "RigidTransform") -> None:
         """Replace the motions at an index, slice or mask.
 
@@ -1099,30 +1024,6 @@ class RigidTransform:
             indexer = indexer + (slice(None),)
         self._pose[indexer] = value._pose
         self._raw = None
-
-    def __iter__(self):
-        """Iterate over the first batch axis.
-
-        Yields
-        ------
-        RigidTransform
-            ``self[0]``, ``self[1]``, ...
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> [t.translation[0] for t in rk.RigidTransform.from_translation([[1, 0, 0], [2, 0, 0]])]
-        [np.float64(1.0), np.float64(2.0)]
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform is not iterable.")
-        for i in range(self._pose.shape[0]):
-            yield self[i]
 
     def __getstate__(self):
         return {"pose": self._pose, "raw": self._raw, "attrs": {k: v for k, v in self.__dict__.items() if k not in ("_pose", "_raw")}}

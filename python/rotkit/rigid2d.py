@@ -37,6 +37,7 @@ from . import _rotkit as _rk
 from ._align import _norm_axis
 from ._align import mean_2d as _mean_2d
 from ._arrays import as_real, broadcast_pair, check_finite, flat
+from ._motion import MotionRows
 from .exceptions import OutOfRangeError, ShapeError
 from .rotation import _batch_shape, _broadcast
 from .so2 import _MATRIX_TOL, Rotation2D
@@ -56,7 +57,7 @@ def _wrap(pose: np.ndarray) -> "RigidTransform2D":
     return t
 
 
-class RigidTransform2D:
+class RigidTransform2D(MotionRows):
     """Rigid motions of the plane: a rotation, then a translation.
 
     A ``RigidTransform2D`` is one motion (``single`` is True, ``shape == ()``) or an
@@ -109,6 +110,11 @@ class RigidTransform2D:
     # [x, y, re, im]. `__dict__` so that instances take attributes (kept by copies
     # and pickles), as RigidTransform's do.
     __slots__ = ("_pose", "__dict__", "__weakref__")
+    _ROW = 4  # numbers per motion in `_pose` (MotionRows)
+
+    @staticmethod
+    def _from_rows(rows: np.ndarray):
+        return _wrap(rows)
     _pose: np.ndarray
 
     def __init__(self, matrix):
@@ -512,30 +518,6 @@ class RigidTransform2D:
         """
         return self._pose[..., :2].copy()
 
-    @property
-    def single(self) -> bool:
-        """Whether this is one motion rather than an array of them.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> rk.RigidTransform2D.identity().single, rk.RigidTransform2D.identity(1).single
-        (True, False)
-        """
-        return self._pose.ndim == 1
-
-    @property
-    def shape(self) -> tuple[int, ...]:
-        """The batch shape, ``()`` for a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> rk.RigidTransform2D.identity(shape=(2, 3)).shape
-        (2, 3)
-        """
-        return self._pose.shape[:-1]
-
     def approx_equal(self, other: "RigidTransform2D", atol=None, degrees: bool = False) -> np.ndarray:
         """Whether the motions are within `atol` of `other`, in rotation and translation.
 
@@ -852,64 +834,6 @@ class RigidTransform2D:
 
     # ------------------------------------------------------------------ container
 
-    def __len__(self) -> int:
-        """The length of the first batch axis.
-
-        Returns
-        -------
-        int
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> len(rk.RigidTransform2D.identity(4))
-        4
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform has no len")
-        return self._pose.shape[0]
-
-    def __getitem__(self, indexer) -> "RigidTransform2D":
-        """The motions at an index, slice or mask of the batch axes (a copy).
-
-        Parameters
-        ----------
-        indexer : int, slice, array_like of int or bool, or tuple of them
-            Indices into the batch axes, as for a NumPy array of the batch shape.
-
-        Returns
-        -------
-        RigidTransform2D
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-        IndexError
-            For an index out of range, or one that does not select whole motions.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> tf = rk.RigidTransform2D.from_translation([[0, 0], [1, 0], [2, 0]])
-        >>> tf[1:].translation
-        array([[1., 0.],
-               [2., 0.]])
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform is not subscriptable.")
-        if isinstance(indexer, tuple):
-            indexer = indexer + (slice(None),)
-        p = self._pose[indexer]
-        if p.ndim == 0 or p.shape[-1] != 4:
-            raise IndexError(f"index {indexer!r} does not select whole transforms")
-        return _wrap(np.array(p, copy=True, order="C"))
-
     def __setitem__(self, indexer, value: "RigidTransform2D") -> None:
         """Replace the motions at an index, slice or mask.
 
@@ -940,30 +864,6 @@ class RigidTransform2D:
         if isinstance(indexer, tuple):
             indexer = indexer + (slice(None),)
         self._pose[indexer] = value._pose
-
-    def __iter__(self):
-        """Iterate over the first batch axis.
-
-        Yields
-        ------
-        RigidTransform2D
-            ``self[0]``, ``self[1]``, ...
-
-        Raises
-        ------
-        TypeError
-            For a single motion.
-
-        Examples
-        --------
-        >>> import rotkit as rk
-        >>> [float(t.translation[0]) for t in rk.RigidTransform2D.from_translation([[1, 0], [2, 0]])]
-        [1.0, 2.0]
-        """
-        if self._pose.ndim == 1:
-            raise TypeError("Single transform is not iterable.")
-        for i in range(self._pose.shape[0]):
-            yield self[i]
 
     def __getstate__(self):
         return {"pose": self._pose, "attrs": dict(self.__dict__)}
