@@ -45,15 +45,21 @@ def _keyframes(rotations, times, what: str):
     if rotations.single or q.shape[0] < 2:
         n = "a single rotation" if rotations.single else f"{q.shape[0]} rotations"
         raise ShapeError(f"`rotations` must be a sequence of at least 2 rotations, got {n} ({what}).")
-    t = as_real(times, "times").astype(q.dtype, copy=False)
+    return np.ascontiguousarray(q), _keyframe_times(times, q.shape[0], q.dtype, "rotations")
+
+
+def _keyframe_times(times, n: int, dtype, noun: str) -> np.ndarray:
+    """The keyframe times as a fresh 1-D array of ``dtype``, one per keyframe (``n`` of
+    them, ``noun`` in the messages); their order is checked by the core."""
+    t = as_real(times, "times").astype(dtype, copy=False)
     if t.ndim != 1:
         raise ShapeError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
-    if t.shape[0] != q.shape[0]:
+    if t.shape[0] != n:
         raise ShapeError(
-            "Expected number of rotations to be equal to number of timestamps given, "
-            f"got {q.shape[0]} rotations and {t.shape[0]} timestamps."
+            f"Expected number of {noun} to be equal to number of timestamps given, "
+            f"got {n} {noun} and {t.shape[0]} timestamps."
         )
-    return np.ascontiguousarray(q), np.array(t, copy=True)
+    return np.array(t, copy=True)
 
 
 def _query(times, dtype):

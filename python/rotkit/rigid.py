@@ -36,7 +36,7 @@ import numpy as np
 
 from . import _rotkit as _rk
 from ._arrays import as_real, broadcast_pair, check_finite, flat
-from ._interp import _query
+from ._interp import _keyframe_times, _query
 from ._motion import MotionRows
 from .exceptions import OutOfRangeError, RotkitError, ShapeError
 from .rotation import Rotation, _batch_shape, _broadcast, _from_scipy
@@ -1139,16 +1139,8 @@ class Sclerp:
         if p.ndim == 1 or p.shape[0] < 2:
             n = "a single transform" if p.ndim == 1 else f"{p.shape[0]} transforms"
             raise ShapeError(f"`transforms` must be a sequence of at least 2 transforms, got {n}.")
-        t = as_real(times, "times").astype(p.dtype, copy=False)
-        if t.ndim != 1:
-            raise ShapeError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
-        if t.shape[0] != p.shape[0]:
-            raise ShapeError(
-                "Expected number of transforms to be equal to number of timestamps given, "
-                f"got {p.shape[0]} transforms and {t.shape[0]} timestamps."
-            )
         self._p = np.ascontiguousarray(p)
-        self.times = np.array(t, copy=True)
+        self.times = _keyframe_times(times, p.shape[0], p.dtype, "transforms")
         self._logs = _rk.se3_sclerp_keys(self.times.reshape(-1, 1), self._p)
 
     @property
